@@ -1,0 +1,150 @@
+"""xarray datasets of runs and modes, CF-style attributes, provenance and atomic NetCDF writes.
+
+Units at this edge are the thesis': km, h, t. Attributes are strings or numbers only (netCDF4 rejects
+bool, dict and datetime attributes).
+"""
+from __future__ import annotations
+
+import datetime as _dt
+import os
+import subprocess
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import scipy
+import xarray as xr
+from omegaconf import DictConfig
+
+from .params import HOUR, KM
+
+REFERENCES = ("Longitudinal Oscillations of the Space Elevator Ribbon (master's thesis), chapters 2-4; "
+              "Cohen & Misra (2007); Pearson (1975)")
+
+
+def _var(dims, data, units, long_name):
+    return (dims, np.asarray(data), {"units": units, "long_name": long_name})
+
+
+def modes_dataset(model, mo) -> xr.Dataset:
+    """``period`` (h) along ``mode`` and shapes along ``xi`` normalised to unit peak (-)."""
+    lower = (model.fields["lower"] @ mo.shapes).T
+    upper = (model.fields["upper"] @ mo.shapes).T
+    peak = np.maximum(np.abs(lower).max(axis=1), np.abs(upper).max(axis=1))[:, None]
+    sign = np.sign(model.probes["station"] @ mo.shapes)[:, None]
+    sign[sign == 0] = 1.0
+    k = np.arange(1, mo.period.size + 1)
+    return xr.Dataset(
+        {
+            "period": _var("mode", mo.period / HOUR, "h", "period of the linear mode"),
+            "mode_shape_lower": _var(("mode", "xi"), sign * lower / peak, "1", "mode shape, lower ribbon"),
+            "mode_shape_upper": _var(("mode", "xi"), sign * upper / peak, "1",
+                                     "mode shape, upper ribbon relative to the station"),
+        },
+        coords={"mode": ("mode", k, {"long_name": "mode number, longest period first"}),
+                "xi": ("xi", model.xi, {"units": "1", "long_name": "s / segment length"})},
+    )
+
+
+def run_dataset(cfg: DictConfig, model, eq, mo, traj) -> xr.Dataset:
+    """One run: time series (km) of the station, upper ribbon, counterweight, fields along xi, modes."""
+    from .config import config_hash, to_yaml
+
+    p = model.params
+    t_h = traj.t / HOUR
+    pr = model.probes
+    station = pr["station"] @ traj.q
+    upper = pr["upper"] @ traj.q
+    energy = np.array([model.energy(q, v) for q, v in zip(traj.q.T, traj.qdot.T)])
+    e_ref = max(np.abs(energy - energy[0]).max(), 1.0)
+    data = {
+        "station_displacement": _var("time", station / KM, "km",
+                                     "station displacement from its reference position (u_1H)"),
+        "station_extension": _var("time", (p.eps0 * p.L01 + station) / KM, "km",
+                                  "lower-ribbon extension at the station (u_1)"),
+        "station_above_geo": _var("time", (p.R + p.L01 * (1 + p.eps0) + station - p.R_G) / KM, "km",
+                                  "station radius minus R_G"),
+        "upper_displacement": _var("time", upper / KM, "km",
+                                   "upper-ribbon displacement at the counterweight relative to the station (u_2)"),
+        "counterweight_displacement": _var("time", (station + upper) / KM, "km",
+                                           "counterweight displacement from its reference position (U_c)"),
+        "q": _var(("time", "coord"), traj.q.T / KM, "km", "generalized coordinates"),
+        "lower_field": _var(("time", "xi"), (model.fields["lower"] @ traj.q).T / KM, "km",
+                            "lower-ribbon displacement u_1 - eps0 s_1 along xi_1"),
+        "upper_field": _var(("time", "xi"), (model.fields["upper"] @ traj.q).T / KM, "km",
+                            "upper-ribbon displacement u_2 - eps0 s_2 along xi_2"),
+        "energy_change": _var("time", energy - energy[0], "J", "rotating-frame energy minus its initial value"),
+    }
+    if "climber" in pr:
+        data["climber_displacement"] = _var("time", pr["climber"] @ traj.q / KM, "km",
+                                            "climber displacement from its reference position")
+    ds = xr.Dataset(data, coords={
+        "time": ("time", t_h, {"units": "h", "long_name": "time"}),
+        "coord": ("coord", model.coord_names, {"long_name": "generalized coordinate"}),
+    })
+    ds = ds.merge(modes_dataset(model, mo))
+    ke_scale = max(float(np.max([0.5 * v @ (model.M @ v) for v in traj.qdot.T])), 1.0)
+    ds.attrs.update(provenance(cfg))
+    ds.attrs.update({
+        "case": str(cfg.name),
+        "preset": str(cfg.constants.name),
+        "method": str(model.method),
+        "n_coordinates": int(model.n),
+        "rhs_evaluations": int(traj.nfev),
+        "residual_at_zero_N": float(eq.residual_at_zero),
+        "equilibrium_residual_N": float(eq.residual),
+        "station_equilibrium_km": float(pr["station"] @ eq.q / KM),
+        "energy_drift_relative": float(e_ref / ke_scale) if e_ref > 1.0 else 0.0,
+        "counterweight_mass_t": p.m_c / 1e3,
+        "station_mass_t": p.m_s / 1e3,
+        "climber_mass_kg": p.m_e,
+        "geo_radius_km": p.R_G / KM,
+    })
+    ds.attrs["config_hash"] = config_hash(cfg)
+    ds.attrs["config_yaml"] = to_yaml(cfg)
+    return ds
+
+
+def git_commit() -> str:
+    """HEAD of the repository holding this package, or "unknown"."""
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=Path(__file__).resolve().parent,
+                             capture_output=True, text=True, timeout=5)
+        return out.stdout.strip() if out.returncode == 0 else "unknown"
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+def provenance(cfg: DictConfig | None = None) -> dict:
+    """Global attributes: CF basics and software versions."""
+    from . import __version__
+
+    now = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    title = (cfg.title or cfg.name) if cfg is not None else "sepipe"
+    return {
+        "Conventions": "CF-1.8",
+        "title": f"sepipe: {title}",
+        "source": f"sepipe {__version__} (assumed modes / linear FEM, scipy solve_ivp)",
+        "history": f"{now}: created by sepipe {__version__}",
+        "references": REFERENCES,
+        "sepipe_version": __version__,
+        "git_commit": git_commit(),
+        "numpy_version": np.__version__,
+        "scipy_version": scipy.__version__,
+        "xarray_version": xr.__version__,
+    }
+
+
+def write_netcdf(ds: xr.Dataset, path) -> Path:
+    """Write ``ds`` atomically: a temporary file in the target folder, then ``os.replace``."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        ds.to_netcdf(tmp, engine="netcdf4")
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path

@@ -1,0 +1,112 @@
+"""Discretized model: the energy of chapter 3 written once for any linear basis.
+
+Every discretization (assumed modes, finite elements) reduces the continuum to
+
+* mass points p (ribbon quadrature points, station, counterweight, climber) with mass w_p (kg) whose
+  radius is affine in the generalized coordinates, r_p = r0_p + J_p . q (m), eqs. (3.6)-(3.10);
+* elastic sample points e with weight c_e = E A(s_e) ds_e (N m) and strain eps_e = eps0 + D_e . q,
+  eq. (3.27)-(3.29).
+
+The energies then are (SI, rotating frame, radial motion only)
+
+    T      = 1/2 qdot^T M qdot,                    M = J_in^T diag(w_in) J_in         (3.16)-(3.21)
+    V_grav = sum_p w_p (-mu / r_p),                                                   (3.22)-(3.26)
+    V_cent = sum_p w_p (-1/2 Omega^2 r_p^2),   the Omega r j part of (3.11)-(3.15)
+    V_el   = 1/2 sum_e c_e eps_e^2 = 1/2 q^T K q + g^T q + const,                     (3.27)
+
+and Lagrange's equations (3.31)-(3.32) give  M qddot = Q(q) = J^T [w (Omega^2 r - mu/r^2)] - g - K q.
+``J_in`` holds the rows of the points that carry radial inertia: all of them except the climber when its
+inertia is switched off, as in the thesis (eq. 3.11 gives the climber no radial velocity).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse as sp
+
+from .params import Params
+
+
+@dataclass
+class Model:
+    """Mass points, elastic samples and output probes of one discretization (SI units)."""
+
+    params: Params
+    method: str
+    coord_names: list[str]
+    w: np.ndarray  # (P,) kg
+    r0: np.ndarray  # (P,) m
+    J: np.ndarray | sp.csr_matrix  # (P, n)
+    inertial: np.ndarray  # (P,) bool
+    c_el: np.ndarray  # (E,) N m
+    D: np.ndarray | sp.csr_matrix  # (E, n) 1/m
+    probes: dict[str, np.ndarray]  # name -> (n,) row: displacement of a named point (m per unit q)
+    fields: dict[str, np.ndarray]  # "lower"/"upper" -> (n_xi, n) displacement along xi
+    xi: np.ndarray
+    M: np.ndarray | sp.csc_matrix = field(init=False)
+    K: np.ndarray | sp.csc_matrix = field(init=False)
+    g_el: np.ndarray = field(init=False)
+
+    def __post_init__(self):
+        Jin = self.J[self.inertial]
+        self.M = _gram(Jin, self.w[self.inertial])
+        self.K = _gram(self.D, self.c_el)
+        self.g_el = np.asarray(self.D.T @ (self.c_el * self.params.eps0)).ravel()
+
+    @property
+    def n(self) -> int:
+        """Number of generalized coordinates."""
+        return self.J.shape[1]
+
+    @property
+    def sparse(self) -> bool:
+        return sp.issparse(self.J)
+
+    def radii(self, q):
+        """Radii r_p of all mass points (m)."""
+        return self.r0 + self.J @ q
+
+    def generalized_force(self, q):
+        """Q(q) = -dV/dq (N per unit q), the one nonlinear function of the model."""
+        r = self.r0 + self.J @ q
+        p = self.params
+        f = self.w * (p.Omega**2 * r - p.mu / r**2)
+        return self.J.T @ f - self.g_el - self.K @ q
+
+    def stiffness(self, q):
+        """Hessian of the potential, H(q) = K - J^T diag(w (Omega^2 + 2 mu / r^3)) J (N/m)."""
+        r = self.r0 + self.J @ q
+        p = self.params
+        return self.K - _gram(self.J, self.w * (p.Omega**2 + 2.0 * p.mu / r**3))
+
+    def potential(self, q):
+        """V(q) - V(0) (J), evaluated from dr = J q so that no large terms cancel."""
+        p = self.params
+        dr = self.J @ q
+        r = self.r0 + dr
+        v_grav_cent = np.sum(self.w * dr * (p.mu / (r * self.r0) - 0.5 * p.Omega**2 * (r + self.r0)))
+        v_el = 0.5 * q @ (self.K @ q) + self.g_el @ q
+        return float(v_grav_cent + v_el)
+
+    def energy(self, q, qdot):
+        """Rotating-frame energy T + V(q) - V(0) (J), a constant of the motion (no explicit time)."""
+        return 0.5 * qdot @ (self.M @ qdot) + self.potential(q)
+
+
+def _gram(A, weights):
+    """A^T diag(weights) A for dense or sparse A."""
+    if sp.issparse(A):
+        return (A.T @ sp.diags(weights) @ A).tocsc()
+    return (A.T * weights) @ A
+
+
+def gauss_points(a: float, b: float, n_panels: int, order: int):
+    """Composite Gauss-Legendre nodes and weights on [a, b]."""
+    x, wq = np.polynomial.legendre.leggauss(order)
+    edges = np.linspace(a, b, n_panels + 1)
+    half = 0.5 * np.diff(edges)
+    mid = 0.5 * (edges[1:] + edges[:-1])
+    nodes = (mid[:, None] + half[:, None] * x[None, :]).ravel()
+    weights = (half[:, None] * wq[None, :]).ravel()
+    return nodes, weights
