@@ -8,3 +8,8 @@ defaults:
 hydra:
   job:
     chdir: false
+  run:
+    dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}-${sepipe_pid:}
+  sweep:
+    dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}-${sepipe_pid:}
+    subdir: ${hydra.job.num}

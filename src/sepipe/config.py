@@ -120,8 +120,14 @@ SOLVERS = ("RK45", "DOP853", "Radau", "BDF", "LSODA", "RK23")
 
 
 def register() -> None:
-    """Register the schema as ``base_config`` (idempotent)."""
+    """Register the schema as ``base_config`` and the ``sepipe_pid`` resolver (idempotent).
+
+    ``sepipe_pid`` makes Hydra's default run/sweep folders unique per process, so two runs started in the
+    same second never share a folder.
+    """
     ConfigStore.instance().store(name="base_config", node=Config)
+    if not OmegaConf.has_resolver("sepipe_pid"):
+        OmegaConf.register_new_resolver("sepipe_pid", lambda: str(os.getpid()))
 
 
 register()

@@ -1,0 +1,96 @@
+"""Command-line entry points: ``sepipe-run`` (a Hydra app) and ``sepipe-collect``.
+
+``sepipe-run`` composes and validates every requested run (all combinations of a ``-m`` sweep) before Hydra
+starts, so a bad value exits with status 2, one line naming the key, and no output file.
+"""
+from __future__ import annotations
+
+import argparse
+import itertools
+import os
+import sys
+from pathlib import Path
+
+import hydra
+from hydra.core.hydra_config import HydraConfig
+from hydra.core.override_parser.overrides_parser import OverridesParser
+from omegaconf import DictConfig
+
+from .config import compose, conf_dir, validate
+
+
+def one_line(exc: BaseException) -> str:
+    """A one-line message naming the offending key, from Hydra, OmegaConf or our own ValueError."""
+    e = exc
+    while e is not None:
+        key = getattr(e, "full_key", None)
+        if key:
+            msg = str(getattr(e, "msg", "") or e).strip().splitlines()[0]
+            return f"{key}: {msg}"
+        e = e.__cause__ or e.__context__
+    text = str(exc).strip().splitlines()
+    return text[0] if text else type(exc).__name__
+
+
+def expand(overrides: list[str]) -> list[list[str]]:
+    """Every combination of a sweep (``key=a,b`` or ``range()``), ``hydra.*`` overrides dropped."""
+    parsed = OverridesParser.create().parse_overrides(
+        [o for o in overrides if not o.lstrip("+~").startswith("hydra")])
+    choices = []
+    for ov in parsed:
+        if ov.is_sweep_override():
+            choices.append([f"{ov.get_key_element()}={v}" for v in ov.sweep_string_iterator()])
+        else:
+            choices.append([ov.input_line])
+    return [list(c) for c in itertools.product(*choices)]
+
+
+def prevalidate(argv: list[str]) -> None:
+    """Compose and validate every run before any computation; raises on the first bad one."""
+    overrides = [a for a in argv if not a.startswith("-")]
+    combos = expand(overrides)
+    for combo in combos:
+        cfg = compose(combo)
+        if len(combos) > 1 and cfg.output is not None:
+            raise ValueError("output: must be null in a sweep (each job writes run.nc in its own directory)")
+
+
+@hydra.main(config_path=str(conf_dir()), config_name="config", version_base="1.3")
+def _task(cfg: DictConfig) -> None:
+    from .runner import run_one
+
+    validate(cfg)
+    out = cfg.output or Path(HydraConfig.get().runtime.output_dir) / "run.nc"
+    path = run_one(cfg, out)
+    print(path)
+
+
+def run() -> None:
+    """``sepipe-run [overrides]``: one run, or a sweep with ``-m``."""
+    argv = sys.argv[1:]
+    if not any(a in ("-h", "--help", "--hydra-help", "--cfg", "-c", "--info", "-i") or a.startswith("--cfg")
+               for a in argv):
+        try:
+            prevalidate(argv)
+        except Exception as exc:  # one clear line, exit 2, nothing written
+            print(f"sepipe-run: error: {one_line(exc)}", file=sys.stderr)
+            sys.exit(2)
+    _task()
+
+
+def collect(argv: list[str] | None = None) -> None:
+    """``sepipe-collect DIR [-o catalog.csv]``: one row per run found under DIR, CSV and NetCDF."""
+    from .catalog import collect as _collect
+
+    ap = argparse.ArgumentParser(prog="sepipe-collect", description=collect.__doc__)
+    ap.add_argument("folder", type=Path)
+    ap.add_argument("-o", "--output", type=Path, default=None, help="CSV path (default DIR/catalog.csv)")
+    args = ap.parse_args(argv)
+    try:
+        df = _collect(args.folder, args.output or args.folder / "catalog.csv")
+    except FileNotFoundError as exc:
+        print(f"sepipe-collect: error: {exc}", file=sys.stderr)
+        sys.exit(2)
+    print(f"{len(df)} runs -> {args.output or args.folder / 'catalog.csv'}")
+
+

@@ -1,0 +1,47 @@
+"""Run a case (and its sweep) in-process: one NetCDF per run, written atomically, plus the case catalog."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from omegaconf import DictConfig
+
+from .config import compose
+from .dataset import write_netcdf
+
+
+def member_label(key: str, value) -> str:
+    """File-name label of one sweep member, e.g. ``station.mass_t=50`` -> ``mass_t-50``."""
+    v = f"{float(value):.6g}" if isinstance(value, float) else str(value)
+    return f"{key.split('.')[-1]}-{v}"
+
+
+def sweep_members(cfg: DictConfig) -> list[tuple[str, list[str]]]:
+    """(label, overrides) for every member of the case's sweep; a case without a sweep has one, ``run``."""
+    key, values = cfg.sweep.key, list(cfg.sweep.values)
+    if not key or not values:
+        return [("run", [])]
+    return [(member_label(key, v), [f"{key}={v}"]) for v in values]
+
+
+def run_one(cfg: DictConfig, output) -> Path:
+    """Simulate one composed config and write its NetCDF atomically."""
+    from .api import simulate
+
+    return write_netcdf(simulate(cfg), output)
+
+
+def run_case(overrides: list[str], outdir, only: list[str] | None = None) -> list[Path]:
+    """Run every sweep member of the case chosen by ``overrides`` into ``outdir/<label>.nc``.
+
+    All members are composed and validated before the first simulation, so a bad value fails before any
+    file is written. Then ``outdir/catalog.csv`` and ``catalog.nc`` are written (see :mod:`sepipe.catalog`).
+    """
+    from .catalog import collect
+
+    outdir = Path(outdir)
+    base = compose(overrides)
+    members = [(label, compose(overrides + extra)) for label, extra in sweep_members(base)
+               if only is None or label in only]
+    paths = [run_one(cfg, outdir / f"{label}.nc") for label, cfg in members]
+    collect(outdir, outdir / "catalog.csv")
+    return paths
