@@ -56,7 +56,6 @@ def run_dataset(cfg: DictConfig, model, eq, mo, traj) -> xr.Dataset:
     station = pr["station"] @ traj.q
     upper = pr["upper"] @ traj.q
     energy = np.array([model.energy(q, v) for q, v in zip(traj.q.T, traj.qdot.T)])
-    e_ref = max(np.abs(energy - energy[0]).max(), 1.0)
     data = {
         "station_displacement": _var("time", station / KM, "km",
                                      "station displacement from its reference position (u_1H)"),
@@ -83,7 +82,8 @@ def run_dataset(cfg: DictConfig, model, eq, mo, traj) -> xr.Dataset:
         "coord": ("coord", model.coord_names, {"long_name": "generalized coordinate"}),
     })
     ds = ds.merge(modes_dataset(model, mo))
-    ke_scale = max(float(np.max([0.5 * v @ (model.M @ v) for v in traj.qdot.T])), 1.0)
+    ke_max = float(np.max([0.5 * v @ (model.M @ v) for v in traj.qdot.T]))
+    drift = float(np.abs(energy - energy[0]).max())
     ds.attrs.update(provenance(cfg))
     ds.attrs.update({
         "case": str(cfg.name),
@@ -94,7 +94,9 @@ def run_dataset(cfg: DictConfig, model, eq, mo, traj) -> xr.Dataset:
         "residual_at_zero_N": float(eq.residual_at_zero),
         "equilibrium_residual_N": float(eq.residual),
         "station_equilibrium_km": float(pr["station"] @ eq.q / KM),
-        "energy_drift_relative": float(e_ref / ke_scale) if e_ref > 1.0 else 0.0,
+        "energy_drift_J": drift,
+        "kinetic_energy_max_J": ke_max,
+        "energy_drift_relative": drift / ke_max if ke_max > 0 else 0.0,
         "counterweight_mass_t": p.m_c / 1e3,
         "station_mass_t": p.m_s / 1e3,
         "climber_mass_kg": p.m_e,

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import numpy as np
+from scipy.optimize import minimize_scalar
 
 
 def period_from_crossings(t, x, hysteresis: float = 0.2) -> float:
@@ -30,15 +31,45 @@ def period_from_crossings(t, x, hysteresis: float = 0.2) -> float:
     return float((times[-1] - times[0]) / (len(times) - 1))
 
 
+def dominant_period(t, x, shortest: float | None = None, longest: float | None = None) -> float:
+    """Period of the sinusoid c + a cos(w t) + b sin(w t) that best fits ``x`` in least squares.
+
+    A periodogram of the whole window (Lomb-Scargle in spirit): the fit is scanned over w on a grid 20x finer
+    than the window's Fourier resolution, then refined with a bounded scalar minimisation. Periods are sought
+    between ``shortest`` (default 4 samples) and ``longest`` (default the window). Returns NaN for a constant
+    signal.
+    """
+    t = np.asarray(t, float)
+    x = np.asarray(x, float) - np.mean(x)
+    if np.ptp(x) == 0.0:
+        return float("nan")
+    span = t[-1] - t[0]
+    shortest = 4.0 * (t[1] - t[0]) if shortest is None else shortest
+    longest = span if longest is None else longest
+
+    def misfit(w):
+        A = np.column_stack([np.ones_like(t), np.cos(w * t), np.sin(w * t)])
+        coef, *_ = np.linalg.lstsq(A, x, rcond=None)
+        return float(np.sum((x - A @ coef) ** 2))
+
+    w_lo, w_hi = 2 * np.pi / longest, 2 * np.pi / shortest
+    grid = np.arange(w_lo, w_hi, 2 * np.pi / span / 20.0)
+    k = int(np.argmin([misfit(w) for w in grid]))
+    lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
+    res = minimize_scalar(misfit, bounds=(lo, hi), method="bounded", options={"xatol": 1e-10})
+    return float(2 * np.pi / res.x)
+
+
 def oscillation(t, x) -> dict:
-    """min, max, amplitude = half peak-to-peak, mean, and period of ``x(t)``."""
+    """min, max, amplitude = half peak-to-peak, mean; period (dominant sinusoid) and crossing period."""
     x = np.asarray(x, float)
     return {
         "min": float(x.min()),
         "max": float(x.max()),
         "amplitude": float(0.5 * (x.max() - x.min())),
         "mean": float(x.mean()),
-        "period": period_from_crossings(t, x),
+        "period": dominant_period(t, x),
+        "crossing_period": period_from_crossings(t, x),
     }
 
 
@@ -49,7 +80,9 @@ def run_metrics(ds) -> dict:
     for name, var in (("station", "station_displacement"), ("counterweight", "counterweight_displacement"),
                       ("upper", "upper_displacement"), ("station_geo", "station_above_geo")):
         m = oscillation(t, ds[var].values)
-        out.update({f"{name}_{k}_{'h' if k == 'period' else 'km'}": v for k, v in m.items()})
+        out.update({f"{name}_{k}_{'h' if 'period' in k else 'km'}": v for k, v in m.items()})
     out["first_mode_period_h"] = float(ds["period"].values[0])
     out["station_equilibrium_km"] = float(ds.attrs["station_equilibrium_km"])
+    out["station_amplitude_about_equilibrium_km"] = float(
+        np.abs(ds["station_displacement"].values - out["station_equilibrium_km"]).max())
     return out

@@ -17,7 +17,7 @@ def member_label(key: str, value) -> str:
 
 def sweep_members(cfg: DictConfig) -> list[tuple[str, list[str]]]:
     """(label, overrides) for every member of the case's sweep; a case without a sweep has one, ``run``."""
-    key, values = cfg.sweep.key, list(cfg.sweep.values)
+    key, values = cfg.sweep["key"], list(cfg.sweep["values"])
     if not key or not values:
         return [("run", [])]
     return [(member_label(key, v), [f"{key}={v}"]) for v in values]
