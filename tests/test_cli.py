@@ -1,0 +1,76 @@
+"""The command-line tools: sepipe-run (single run, multirun, bad input) and sepipe-collect."""
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import xarray as xr
+
+BIN = Path(sys.executable).parent
+SHORT = ["sim.duration_h=1", "sim.output_step_min=10", "model.n_modes=2"]
+
+
+def run(args, cwd):
+    exe = shutil.which("sepipe-run", path=str(BIN)) or "sepipe-run"
+    return subprocess.run([exe, *args], cwd=cwd, capture_output=True, text=True, timeout=300)
+
+
+def test_single_run_writes_netcdf_that_round_trips_with_units(tmp_path):
+    res = run(["constants=thesis", "station.mass_t=50", "output=run.nc",
+               f"hydra.run.dir={tmp_path / 'hydra'}", *SHORT], tmp_path)
+    assert res.returncode == 0, res.stderr
+    ds = xr.load_dataset(tmp_path / "run.nc", engine="netcdf4")
+    assert ds["time"].attrs["units"] == "h" and float(ds["time"][-1]) == pytest.approx(1.0)
+    for name in ("station_displacement", "counterweight_displacement", "upper_displacement", "q", "period"):
+        assert ds[name].attrs["units"] and ds[name].attrs["long_name"], name
+    for key in ("Conventions", "title", "source", "history", "references", "config_yaml", "config_hash",
+                "sepipe_version", "git_commit", "numpy_version", "scipy_version", "xarray_version"):
+        assert key in ds.attrs, key
+    assert ds.attrs["station_mass_t"] == 50.0
+    assert "mass_t: 50.0" in ds.attrs["config_yaml"]
+    # the thesis preset is not in equilibrium at q = 0: the station moves by a measurable amount in 1 h
+    assert float(abs(ds["station_displacement"]).max()) > 0.1
+
+
+@pytest.mark.parametrize("bad, key", [
+    (["station.mass_t=-5"], "station.mass_t"),
+    (["station.mass_tt=5"], "station.mass_tt"),
+    (["model.n_modes=0"], "model.n_modes"),
+    (["station.mass_t=abc"], "station.mass_t"),
+    (["ribbon.length_km=30000"], "ribbon.length_km"),
+    (["climber.mass_kg=500", "climber.position_km=-3"], "climber.position_km"),
+    (["-m", "station.mass_t=50,-1"], "station.mass_t"),
+])
+def test_bad_input_exits_nonzero_with_one_line_and_no_file(tmp_path, bad, key):
+    out = tmp_path / "x.nc"
+    args = [*SHORT, *bad] + ([] if "-m" in bad else [f"output={out}"])
+    if "-m" in args:  # Hydra wants -m before the overrides
+        args = ["-m", *[a for a in args if a != "-m"]]
+    res = run(args, tmp_path)
+    assert res.returncode != 0
+    lines = [ln for ln in res.stderr.strip().splitlines() if ln]
+    assert len(lines) == 1 and key in lines[0], res.stderr
+    assert not out.exists()
+    assert not list(tmp_path.rglob("*.nc"))
+
+
+def test_multirun_gives_one_directory_per_job_and_a_two_row_catalog(tmp_path):
+    sweep = tmp_path / "sweep"
+    res = run(["-m", "station.mass_t=50,100", f"hydra.sweep.dir={sweep}", *SHORT], tmp_path)
+    assert res.returncode == 0, res.stderr
+    runs = sorted(sweep.rglob("run.nc"))
+    assert len(runs) == 2 and runs[0].parent != runs[1].parent
+    exe = shutil.which("sepipe-collect", path=str(BIN)) or "sepipe-collect"
+    res = subprocess.run([exe, str(sweep)], capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    df = pd.read_csv(sweep / "catalog.csv")
+    assert sorted(df["station_mass_t"]) == [50.0, 100.0]
+    assert xr.load_dataset(sweep / "catalog.nc", engine="netcdf4").sizes["run"] == 2
+
+
+def test_collect_on_empty_folder_fails_clearly(tmp_path):
+    exe = shutil.which("sepipe-collect", path=str(BIN)) or "sepipe-collect"
+    res = subprocess.run([exe, str(tmp_path)], capture_output=True, text=True, timeout=60)
+    assert res.returncode == 2 and "no run NetCDF" in res.stderr

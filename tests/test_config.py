@@ -1,0 +1,66 @@
+"""Every case composes and validates; the schema rejects bad keys and types; derived values are filled."""
+from pathlib import Path
+
+import pytest
+
+import sepipe
+from sepipe.config import conf_dir
+from sepipe.params_config import to_params
+from sepipe.runner import member_label, sweep_members
+
+CASES = sorted(p.stem for p in (conf_dir() / "case").glob("*.yaml"))
+PRESETS = sorted(p.stem for p in (conf_dir() / "constants").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("preset", PRESETS)
+@pytest.mark.parametrize("case", CASES)
+def test_every_case_and_sweep_member_composes_and_validates(preset, case):
+    cfg = sepipe.compose([f"constants={preset}", f"case={case}"])
+    assert cfg.name == case
+    members = sweep_members(cfg)
+    assert members
+    for label, extra in members:
+        member = sepipe.compose([f"constants={preset}", f"case={case}", *extra])
+        p = to_params(member)
+        assert p.m_c > 0 and p.L02 > 0, label
+
+
+def test_presets_fill_derived_values():
+    c = to_params(sepipe.compose(["constants=consistent"]))
+    t = to_params(sepipe.compose(["constants=thesis"]))
+    # consistent: R_G = (mu / Omega^2)^(1/3) with Omega = 2 pi / 24 h -> 42241.1 km (computed, not printed)
+    assert c.R_G / 1e3 == pytest.approx(42241.1, abs=0.1)
+    assert (c.R + c.L01 * (1 + c.eps0)) == pytest.approx(c.R_G, rel=1e-14)  # eq. 2.15
+    assert c.L == pytest.approx(1e8, rel=1e-14)  # eq. 2.16
+    # thesis: the printed values (section 2.2.2, 4.1)
+    assert (t.R_G, t.L01, t.L02, t.m_c, t.g) == (42164e3, 34617e3, 62001e3, 330e3, 9.81)
+
+
+def test_overrides_and_scale():
+    p = to_params(sepipe.compose(["constants=thesis", "counterweight.scale=0.95", "station.mass_t=50"]))
+    assert p.m_c == pytest.approx(313.5e3) and p.m_s == 50e3
+
+
+@pytest.mark.parametrize("override", ["station.mass_tt=1", "model.n_modes=abc", "sim.initial=sideways",
+                                      "model.method=spectral"])
+def test_schema_rejects_unknown_keys_and_bad_types(override):
+    with pytest.raises(Exception) as exc:
+        sepipe.compose([override])
+    assert override.split("=")[0].split(".")[-1] in str(exc.value) or "sideways" in str(exc.value) \
+        or "spectral" in str(exc.value)
+
+
+def test_inconsistent_lengths_are_rejected():
+    with pytest.raises(ValueError, match="ribbon.length_km"):
+        sepipe.compose(["constants=thesis", "ribbon.length_km=144000"])
+
+
+def test_member_labels_are_stable_file_names():
+    assert member_label("station.mass_t", 50.0) == "mass_t-50"
+    assert member_label("counterweight.scale", 0.9090909090909091) == "scale-0.909091"
+    assert member_label("model.n_modes", 7) == "n_modes-7"
+
+
+def test_conf_dir_is_the_repository_conf():
+    assert (conf_dir() / "config.yaml").is_file()
+    assert conf_dir() == Path(__file__).resolve().parents[1] / "conf"
