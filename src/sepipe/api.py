@@ -75,5 +75,6 @@ def simulate(cfg: DictConfig) -> xr.Dataset:
     q0, v0 = initial_state(cfg, model, eq.q, mo)
     s = cfg.sim
     n_out = int(round(s.duration_h * 60.0 / s.output_step_min)) + 1
-    traj = integrate(model, q0, v0, s.duration_h * HOUR, n_out, method=s.solver, rtol=s.rtol, atol_m=s.atol_m)
+    traj = integrate(model, q0, v0, s.duration_h * HOUR, n_out, method=s.solver, rtol=s.rtol, atol_m=s.atol_m,
+                     backend=s.backend)
     return run_dataset(cfg, model, eq, mo, traj)

@@ -91,6 +91,7 @@ class SimConfig:
     initial_station_offset_km: float = 0.0
     initial_shape: Shape = Shape.static_load
     solver: str = "DOP853"
+    backend: str = "auto"  # auto | scipy | cyrk (compiled DOP853, assumed modes only)
     rtol: float = 1e-9
     atol_m: float = 1e-4
 
@@ -185,6 +186,10 @@ def validate(cfg: DictConfig) -> None:
     _check("sim.rtol", s.rtol, 1e-14, 1e-2)
     _check("sim.atol_m", s.atol_m, 0.0, 1e3, lo_open=True)
     _check("sim.initial_station_offset_km", s.initial_station_offset_km, -1000.0, 1000.0)
+    from .integrate import BACKENDS
+
+    if s.backend not in BACKENDS:
+        raise ValueError(f"sim.backend: must be one of {', '.join(BACKENDS)} (got {s.backend!r})")
     if s.solver not in SOLVERS:
         raise ValueError(f"sim.solver: must be one of {', '.join(SOLVERS)} (got {s.solver!r})")
     # geometry: needs the derived GEO radius, so it is checked on the SI parameters

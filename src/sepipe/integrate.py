@@ -66,20 +66,65 @@ def make_rhs(model: Model, loads: tuple[Load, ...] = ()):
     return rhs
 
 
+BACKENDS = ("auto", "scipy", "cyrk")
+
+
 def integrate(model: Model, q0, qdot0, duration_s: float, n_out: int, method: str = "DOP853",
-              rtol: float = 1e-9, atol_m: float = 1e-4, loads: tuple[Load, ...] = ()) -> Trajectory:
+              rtol: float = 1e-9, atol_m: float = 1e-4, loads: tuple[Load, ...] = (),
+              backend: str = "auto") -> Trajectory:
     """Integrate from (q0, qdot0) over [0, duration_s] and sample ``n_out`` equally spaced times.
 
-    ``atol_m`` is the absolute tolerance on displacements (m); velocities get atol_m times the highest
-    modal frequency scale 1/T_ref with T_ref = 1 s, which is conservative. Raises RuntimeError if the solver
-    fails or returns non-finite values: a partial trajectory is never returned.
+    ``atol_m`` is the absolute tolerance on displacements (m); velocities get atol_m / (100 s). Backends:
+    ``scipy`` (``solve_ivp`` with ``method``, any model, time-dependent loads) and ``cyrk`` (CyRK's compiled
+    DOP853 with a numba right-hand side, dense models without loads; samples by cubic Hermite
+    interpolation of (q, qdot) and (qdot, qddot) between accepted steps). ``auto`` takes ``cyrk`` where it
+    applies and ``method`` is DOP853. Raises RuntimeError if the solver fails or returns non-finite values:
+    a partial trajectory is never returned.
     """
+    if backend not in BACKENDS:
+        raise ValueError(f"sim.backend: must be one of {', '.join(BACKENDS)} (got {backend!r})")
     n = model.n
     y0 = np.concatenate([np.asarray(q0, float), np.asarray(qdot0, float)])
     t_eval = np.linspace(0.0, duration_s, n_out)
     atol = np.concatenate([np.full(n, atol_m), np.full(n, atol_m * 1e-2)])
+    fast_ok = not model.sparse and not loads and method == "DOP853"
+    if backend == "cyrk" and not fast_ok:
+        raise ValueError("sim.backend: cyrk needs model.method=assumed_modes, sim.solver=DOP853, no loads")
+    if backend == "cyrk" or (backend == "auto" and fast_ok):
+        return _integrate_cyrk(model, y0, duration_s, t_eval, rtol, atol)
     sol = solve_ivp(make_rhs(model, loads), (0.0, duration_s), y0, method=method, t_eval=t_eval,
                     rtol=rtol, atol=atol)
     if sol.status != 0 or not np.all(np.isfinite(sol.y)) or sol.y.shape[1] != n_out:
         raise RuntimeError(f"integration failed ({method}, rtol={rtol:g}): {sol.message}")
     return Trajectory(t=sol.t, q=sol.y[:n], qdot=sol.y[n:], nfev=int(sol.nfev))
+
+
+def _compiled_args(model: Model):
+    cho = sla.cho_factor(model.M)
+    A = np.ascontiguousarray(sla.cho_solve(cho, model.J.T))
+    b = sla.cho_solve(cho, model.g_el)
+    C = np.ascontiguousarray(sla.cho_solve(cho, model.K))
+    p = model.params
+    return (np.ascontiguousarray(model.r0), np.ascontiguousarray(model.J), np.ascontiguousarray(model.w),
+            A, b, C, p.Omega**2, p.mu)
+
+
+def _integrate_cyrk(model: Model, y0, duration_s, t_eval, rtol, atol) -> Trajectory:
+    """CyRK DOP853 on the accepted steps, then cubic Hermite sampling (q from q, qdot; qdot from qdot, qddot)."""
+    from CyRK import nbsolve_ivp
+    from scipy.interpolate import CubicHermiteSpline
+
+    from .kernels import accelerations, rhs
+
+    n = model.n
+    args = _compiled_args(model)
+    res = nbsolve_ivp(rhs, (0.0, float(duration_s)), y0, args=args, rtol=rtol, atols=atol, rk_method=2,
+                      warnings=False)
+    if not res.success or not np.all(np.isfinite(res.y)):
+        raise RuntimeError(f"integration failed (cyrk DOP853, rtol={rtol:g}): {res.message}")
+    t, Q, V = res.t, res.y[:n], res.y[n:]
+    acc = accelerations(np.ascontiguousarray(Q), *args)
+    q = CubicHermiteSpline(t, Q, V, axis=1)(t_eval)
+    qdot = CubicHermiteSpline(t, V, acc, axis=1)(t_eval)
+    # DOP853 uses 12 stage evaluations per accepted step; rejected steps are not counted
+    return Trajectory(t=t_eval, q=q, qdot=qdot, nfev=int(12 * (t.size - 1)))
