@@ -1,0 +1,125 @@
+"""`make bench`: timings of the simulation, the modal solvers and the full reproduction.
+
+Prints one JSON record and appends it, with machine, date and commit, to docs/performance.md.
+Never run by the tests. Usage: python bench/run_bench.py [--no-pipeline]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import resource
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from datetime import datetime, timezone
+from pathlib import Path
+
+import numpy as np
+
+import sepipe
+from sepipe.api import build_model
+from sepipe.dataset import git_commit
+from sepipe.integrate import integrate
+from sepipe.modal import linear_modes
+
+ROOT = Path(__file__).resolve().parents[1]
+CASE = ["constants=consistent", "station.mass_t=200", "counterweight.scale=0.95"]
+DAY = 86400.0
+N_OUT = 721  # 2-minute samples, the pipeline's default
+
+
+def timed(fn, repeat=5):
+    """Median wall time (s) of ``repeat`` calls after one warm-up, and the last result."""
+    fn()
+    times, out = [], None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t0)
+    return float(np.median(times)), out
+
+
+def bench_simulation(n_modes: int) -> dict:
+    cfg = sepipe.compose(CASE + [f"model.n_modes={n_modes}"])
+    m = build_model(cfg)
+    z = np.zeros(m.n)
+    s = cfg.sim
+    ref = integrate(m, z, z, DAY, N_OUT, rtol=1e-12, atol_m=1e-7, backend="scipy")
+    wall, tr = timed(lambda: integrate(m, z, z, DAY, N_OUT, method=s.solver, rtol=s.rtol, atol_m=s.atol_m,
+                                       backend=s.backend))
+    err = float(np.abs(m.probes["station"] @ (tr.q - ref.q)).max())
+    return {"n_modes": n_modes, "wall_ms": 1e3 * wall, "rhs_evaluations": tr.nfev, "station_error_m": err}
+
+
+def bench_modes(overrides: list[str]) -> dict:
+    cfg = sepipe.compose(CASE + overrides)
+
+    def run():
+        m = build_model(cfg)
+        return linear_modes(m, None, cfg.model.n_linear_modes)
+
+    wall, mo = timed(run, repeat=3)
+    return {"config": " ".join(overrides), "wall_ms": 1e3 * wall, "first_period_h": float(mo.period[0] / 3600)}
+
+
+def bench_pipeline() -> dict:
+    """Full `snakemake -j2` from clean in a temporary copy of the workflow."""
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        for item in ("Snakefile", "conf", "workflow", "rules"):
+            src = ROOT / item
+            if src.is_dir():
+                shutil.copytree(src, tmp / item)
+            elif src.exists():
+                shutil.copy(src, tmp / item)
+        env = dict(os.environ, SEPIPE_CONF_DIR=str(tmp / "conf"))
+        t0 = time.perf_counter()
+        res = subprocess.run([sys.executable, "-m", "snakemake", "-j2", "--quiet", "rules"], cwd=tmp, env=env,
+                             capture_output=True, text=True)
+        wall = time.perf_counter() - t0
+        if res.returncode != 0:
+            raise RuntimeError(res.stderr[-2000:])
+        logs = sorted((tmp / ".snakemake" / "log").glob("*.log"))
+        text = logs[-1].read_text() if logs else ""
+        jobs = text.count("localrule ") + text.count("\nrule ")
+        peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    # start-up cost of one job: the imports of a rule script in a fresh interpreter
+    t0 = time.perf_counter()
+    subprocess.run([sys.executable, "-c", "import sepipe.runner, sepipe.api, sepipe.catalog, xarray, scipy"],
+                   check=True)
+    start = time.perf_counter() - t0
+    return {"wall_s": wall, "jobs": jobs, "process_start_s": start,
+            "start_share": min(1.0, jobs * start / (2.0 * wall)) if wall > 0 else float("nan"),
+            "peak_rss_mib_largest_job": peak_kib / 1024.0}
+
+
+def main(argv=None) -> dict:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--no-pipeline", action="store_true", help="skip the full reproduction")
+    args = ap.parse_args(argv)
+    record = {
+        "date": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%MZ"),
+        "commit": git_commit()[:12],
+        "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
+        "simulation_24h": [bench_simulation(n) for n in (5, 10, 20, 40)],
+        "modes": [bench_modes(o) for o in (["model.n_modes=5"], ["model.n_modes=40"],
+                                           ["model.method=fem", "model.n_elements=500"],
+                                           ["model.method=fem", "model.n_elements=3000"])],
+    }
+    if not args.no_pipeline:
+        record["pipeline"] = bench_pipeline()
+    line = json.dumps(record)
+    print(line)
+    perf = ROOT / "docs" / "performance.md"
+    with perf.open("a") as fh:
+        fh.write(f"\n### {record['date']} — commit {record['commit']} — {record['machine']}\n\n```json\n"
+                 f"{json.dumps(record, indent=1)}\n```\n")
+    return record
+
+
+if __name__ == "__main__":
+    main()
