@@ -26,16 +26,20 @@ def basis_slope(xi, n_modes: int):
 
 
 def default_quadrature(n_modes: int) -> int:
-    """Gauss points per ribbon segment: resolves phi_N^2 exp F and the 1/r^2 gravity to round-off."""
-    return 4 * n_modes + 48
+    """Gauss points per ribbon segment, 2N + 16.
+
+    Resolves phi_N^2 exp F and the 1/r^2 gravity to round-off: linear periods change by < 1e-13 relative
+    and the 24 h station response by < 1e-6 m against 4N + 48 points (docs/performance.md).
+    """
+    return 2 * n_modes + 16
 
 
 def build(p: Params, n_modes: int, n_quad: int | None = None, n_xi: int = 41) -> Model:
     """Assemble the assumed-modes :class:`Model` with N modes per segment (2N coordinates)."""
     N = n_modes
     nq = default_quadrature(N) if n_quad is None else n_quad
-    order = min(nq, 32)
-    panels = int(np.ceil(nq / order))
+    panels = int(np.ceil(nq / 32))  # Gauss-Legendre panels of at most 32 points, nq points in all
+    order = int(np.ceil(nq / panels))
     xg, wg = gauss_points(0.0, 1.0, panels, order)
     end = (-1.0) ** np.arange(N)  # phi_i(1) = (-1)^(i+1), i = 1..N
     zeros = np.zeros((xg.size, N))

@@ -78,7 +78,7 @@ class ModelConfig:
     method: Method = Method.assumed_modes
     n_modes: int = 5
     n_elements: int = 200
-    n_quad: Optional[int] = None  # Gauss points per segment; null: 4 N + 48
+    n_quad: Optional[int] = None  # Gauss points per segment; null: 2 N + 16
     n_xi: int = 41
     n_linear_modes: int = 6
 
@@ -177,7 +177,7 @@ def validate(cfg: DictConfig) -> None:
     _check("model.n_modes", m.n_modes, 1, 200)
     _check("model.n_elements", m.n_elements, 2, 100000)
     if m.n_quad is not None:
-        _check("model.n_quad", m.n_quad, 2 * m.n_modes, 100000)
+        _check("model.n_quad", m.n_quad, m.n_modes + 4, 100000)
     _check("model.n_xi", m.n_xi, 2, 10000)
     _check("model.n_linear_modes", m.n_linear_modes, 1, 1000)
     s = cfg.sim

@@ -75,9 +75,8 @@ def integrate(model: Model, q0, qdot0, duration_s: float, n_out: int, method: st
     """Integrate from (q0, qdot0) over [0, duration_s] and sample ``n_out`` equally spaced times.
 
     ``atol_m`` is the absolute tolerance on displacements (m); velocities get atol_m / (100 s). Backends:
-    ``scipy`` (``solve_ivp`` with ``method``, any model, time-dependent loads) and ``cyrk`` (CyRK's compiled
-    DOP853 with a numba right-hand side, dense models without loads; samples by cubic Hermite
-    interpolation of (q, qdot) and (qdot, qddot) between accepted steps). ``auto`` takes ``cyrk`` where it
+    ``scipy`` (``solve_ivp`` with ``method``, any model, time-dependent loads) and ``cyrk`` (CyRK's Cython
+    DOP853 calling a cached numba right-hand side; dense models without loads). ``auto`` takes ``cyrk`` where it
     applies and ``method`` is DOP853. Raises RuntimeError if the solver fails or returns non-finite values:
     a partial trajectory is never returned.
     """
@@ -110,21 +109,15 @@ def _compiled_args(model: Model):
 
 
 def _integrate_cyrk(model: Model, y0, duration_s, t_eval, rtol, atol) -> Trajectory:
-    """CyRK DOP853 on the accepted steps, then cubic Hermite sampling (q from q, qdot; qdot from qdot, qddot)."""
-    from CyRK import nbsolve_ivp
-    from scipy.interpolate import CubicHermiteSpline
+    """CyRK's DOP853 (Cython) with the cached numba kernel; CyRK samples ``t_eval`` from its dense output."""
+    from CyRK import pysolve_ivp
 
-    from .kernels import accelerations, rhs
+    from .kernels import rhs_inplace
 
     n = model.n
-    args = _compiled_args(model)
-    res = nbsolve_ivp(rhs, (0.0, float(duration_s)), y0, args=args, rtol=rtol, atols=atol, rk_method=2,
-                      warnings=False)
-    if not res.success or not np.all(np.isfinite(res.y)):
+    res = pysolve_ivp(rhs_inplace, (0.0, float(duration_s)), y0, method="DOP853", t_eval=t_eval,
+                      args=_compiled_args(model), rtol=rtol, atol=atol, pass_dy_as_arg=True)
+    if not res.success or res.y.shape != (2 * n, t_eval.size) or not np.all(np.isfinite(res.y)):
         raise RuntimeError(f"integration failed (cyrk DOP853, rtol={rtol:g}): {res.message}")
-    t, Q, V = res.t, res.y[:n], res.y[n:]
-    acc = accelerations(np.ascontiguousarray(Q), *args)
-    q = CubicHermiteSpline(t, Q, V, axis=1)(t_eval)
-    qdot = CubicHermiteSpline(t, V, acc, axis=1)(t_eval)
-    # DOP853 uses 12 stage evaluations per accepted step; rejected steps are not counted
-    return Trajectory(t=t_eval, q=q, qdot=qdot, nfev=int(12 * (t.size - 1)))
+    # DOP853: 12 stage evaluations per accepted step; rejected steps are not counted
+    return Trajectory(t=t_eval, q=res.y[:n], qdot=res.y[n:], nfev=int(12 * res.steps_taken))

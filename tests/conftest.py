@@ -1,0 +1,81 @@
+"""Shared fixtures: composed configs and SI parameters for both constants presets, small models.
+
+``sepipe.design`` the package attribute is the public API *function* (``sepipe/__init__.py`` re-exports
+``api.design``), which shadows the module of the same name; tests reach the module through
+``sys.modules`` (fixture ``design_mod``).
+"""
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+import pytest
+
+import sepipe
+import sepipe.design  # noqa: F401  (registers the module in sys.modules)
+from sepipe import assumed_modes, fem
+from sepipe.params_config import to_params
+
+PRESETS = ("consistent", "thesis")
+
+
+@pytest.fixture(scope="session")
+def design_mod():
+    """The module ``sepipe.design`` (not the API function of the same name)."""
+    return sys.modules["sepipe.design"]
+
+
+@pytest.fixture(scope="session")
+def compose_params():
+    """Function: Hydra overrides -> validated config -> SI Params."""
+    def _make(overrides=()):
+        return to_params(sepipe.compose(list(overrides)))
+    return _make
+
+
+@pytest.fixture(scope="session")
+def cfg_consistent():
+    return sepipe.compose(["constants=consistent"])
+
+
+@pytest.fixture(scope="session")
+def cfg_thesis():
+    return sepipe.compose(["constants=thesis"])
+
+
+@pytest.fixture(scope="session")
+def p_consistent(cfg_consistent):
+    """Self-consistent preset, m_s = 200 t, no climber: q = 0 is an exact equilibrium."""
+    return to_params(cfg_consistent)
+
+
+@pytest.fixture(scope="session")
+def p_thesis(cfg_thesis):
+    """Numbers as printed in the thesis, m_s = 200 t, m_c = 330 t, no climber."""
+    return to_params(cfg_thesis)
+
+
+@pytest.fixture(scope="session", params=PRESETS)
+def preset_params(request, compose_params):
+    """Params of each preset in turn (parametrised fixture)."""
+    return compose_params([f"constants={request.param}"])
+
+
+def build(p, method: str, size: int):
+    """Assumed modes with N = size, or FEM with size elements per segment."""
+    return assumed_modes.build(p, size) if method == "assumed_modes" else fem.build(p, size)
+
+
+@pytest.fixture(scope="session")
+def build_model():
+    return build
+
+
+def dense(a):
+    """Dense copy of a numpy or scipy.sparse matrix."""
+    return a.toarray() if hasattr(a, "toarray") else np.asarray(a)
+
+
+@pytest.fixture(scope="session")
+def to_dense():
+    return dense
