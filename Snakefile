@@ -1,6 +1,11 @@
 # sepipe: full reproduction of the thesis' Tables 4.1-4.4 and Figures 4.1-4.14 (`snakemake -j2`).
 # Rules are verb_noun; each rule's script has the rule's name (workflow/scripts/<rule>.py) and calls
-# library functions. Config files are rule inputs, so editing a case reruns only what depends on it.
+# library functions. Config files are rule inputs, so editing a case reruns only what depends on it; so are
+# the library modules a rule calls (src/sepipe/*.py), so editing the physics reruns the simulations and
+# editing a table or figure module reruns only the tables or figures.
+# Outputs: data/runs/{preset}/{case}/ (NetCDF + catalog.csv), data/catalog.csv, data/tables/{preset}/,
+# figures/{preset}/ (fig_4_01..fig_4_14, convergence), figures/design/.
+import os
 import sys
 from pathlib import Path
 
@@ -9,33 +14,66 @@ configfile: "workflow/pipeline.yaml"
 PRESETS = config["presets"]
 CASES = config["cases"]
 OVERRIDES = list(config.get("overrides", []))
-PY = sys.executable
+SWEEP_VALUES = dict(config.get("sweep_values") or {})  # case -> sweep values to run (tiny config)
+FEM_MODES_ELEMENTS = list(config.get("fem_modes_elements", [500, 3000]))
+PY = sys.executable  # the interpreter for shell: rules, never a bare `python` from PATH
+# Every sepipe.compose() of the jobs reads this workflow's conf/, the files declared as inputs below
+# (envvars: also passes it on to cluster jobs).
+os.environ["SEPIPE_CONF_DIR"] = str(Path(workflow.basedir) / "conf")
+
+envvars:
+    "SEPIPE_CONF_DIR",
+
+FIGURES = [f"4_{k:02d}" for k in range(1, 15)]
+TABLES = ["table_4_1", "table_4_2", "table_4_3", "table_4_4", "design"]
+FIGURE_CASES = ["baseline", "station_mass", "counterweight_mass", "climber_mass", "station_offset"]
+CONF = "conf/config.yaml"
+CONSTANTS = "conf/constants/{preset}.yaml"
+RUNS = "data/runs/{preset}"
+# simulate_case depends on every module of the package but the downstream ones (tables, figures, report,
+# CLI), which are listed by the rules that use them: a new physics module reruns the runs rather than
+# leaving them stale.
+DOWNSTREAM = {"tables", "plotting", "convergence", "published", "report", "sensitivity", "printed", "cli"}
+CORE_CODE = sorted(str(p) for p in Path("src/sepipe").glob("*.py") if p.stem not in DOWNSTREAM)
+TABLE_CODE = expand("src/sepipe/{module}.py", module=["tables", "published", "design"])
+PLOT_CODE = expand("src/sepipe/{module}.py", module=["plotting", "published", "tables", "design"])
+# Products of this file, for included rules to depend on (e.g. the report's figures input)
+FIGURE_FILES = expand("figures/{preset}/fig_{fig}.{ext}", preset=PRESETS, fig=FIGURES, ext=["png", "pdf"])
+TABLE_FILES = expand("data/tables/{preset}/{table}.{ext}", preset=PRESETS, table=TABLES + ["convergence"],
+                     ext=["csv", "md"])
+# rules/report.smk (the reproduction report) adds its targets to this list; rule all asks for them.
+REPORT_TARGETS = []
 
 wildcard_constraints:
     preset="|".join(PRESETS),
     case="|".join(CASES),
 
-localrules: all, collect_catalog
-
-
-def case_inputs(wc):
-    return ["conf/config.yaml", f"conf/constants/{wc.preset}.yaml", f"conf/case/{wc.case}.yaml"]
+localrules: all, collect_catalog, make_tables
 
 
 rule all:
     input:
         "data/catalog.csv",
+        TABLE_FILES,
+        FIGURE_FILES,
+        expand("figures/{preset}/convergence.{ext}", preset=PRESETS, ext=["png", "pdf"]),
+        expand("figures/design/{name}.{ext}", name=["area_tension", "counterweight_mass"], ext=["png", "pdf"]),
+        lambda wc: REPORT_TARGETS,
 
 
 rule simulate_case:
     input:
-        case_inputs,
+        CONF,
+        CONSTANTS,
+        "conf/case/{case}.yaml",
+        CORE_CODE,
     output:
         "data/runs/{preset}/{case}/catalog.csv",
     log:
         "logs/simulate_case/{preset}/{case}.log",
     params:
         overrides=OVERRIDES,
+        values=lambda wc: SWEEP_VALUES.get(wc.case),
     script:
         "workflow/scripts/simulate_case.py"
 
@@ -45,7 +83,99 @@ rule collect_catalog:
         expand("data/runs/{preset}/{case}/catalog.csv", preset=PRESETS, case=CASES),
     output:
         "data/catalog.csv",
+        "data/catalog.nc",
     log:
         "logs/collect_catalog.log",
     script:
         "workflow/scripts/collect_catalog.py"
+
+
+rule make_tables:
+    input:
+        CONF,
+        CONSTANTS,
+        station_mass=f"{RUNS}/station_mass/catalog.csv",
+        counterweight_mass=f"{RUNS}/counterweight_mass/catalog.csv",
+        climber_mass=f"{RUNS}/climber_mass/catalog.csv",
+        code=TABLE_CODE,
+    output:
+        **{f"{t}_{ext}": f"data/tables/{{preset}}/{t}.{ext}" for t in TABLES for ext in ("csv", "md")},
+    log:
+        "logs/make_tables/{preset}.log",
+    script:
+        "workflow/scripts/make_tables.py"
+
+
+rule compute_convergence:
+    input:
+        CONF,
+        CONSTANTS,
+        "conf/case/convergence_fem.yaml",
+        convergence=f"{RUNS}/convergence/catalog.csv",
+        convergence_fem=f"{RUNS}/convergence_fem/catalog.csv",
+        code=["src/sepipe/convergence.py", "src/sepipe/tables.py"],
+    output:
+        csv="data/tables/{preset}/convergence.csv",
+        md="data/tables/{preset}/convergence.md",
+        summary="data/tables/{preset}/convergence_summary.csv",
+    log:
+        "logs/compute_convergence/{preset}.log",
+    params:
+        overrides=OVERRIDES,
+        fem_modes_elements=FEM_MODES_ELEMENTS,
+        tol_pct=0.1,
+    script:
+        "workflow/scripts/compute_convergence.py"
+
+
+rule plot_convergence:
+    input:
+        csv="data/tables/{preset}/convergence.csv",
+        code=PLOT_CODE,
+    output:
+        png="figures/{preset}/convergence.png",
+        pdf="figures/{preset}/convergence.pdf",
+    log:
+        "logs/plot_convergence/{preset}.log",
+    script:
+        "workflow/scripts/plot_convergence.py"
+
+
+rule plot_figures:
+    input:
+        config=[CONF, CONSTANTS],
+        cases=expand("conf/case/{case}.yaml", case=FIGURE_CASES),
+        catalogs=expand("data/runs/{{preset}}/{case}/catalog.csv", case=FIGURE_CASES),
+        code=PLOT_CODE,
+    output:
+        expand("figures/{{preset}}/fig_{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
+    log:
+        "logs/plot_figures/{preset}.log",
+    params:
+        figures=FIGURES,
+        outdir="figures/{preset}",
+    script:
+        "workflow/scripts/plot_figures.py"
+
+
+rule plot_design_figures:
+    input:
+        CONF,
+        expand(CONSTANTS, preset=PRESETS),
+        PLOT_CODE,
+    output:
+        area_tension_png="figures/design/area_tension.png",
+        area_tension_pdf="figures/design/area_tension.pdf",
+        counterweight_png="figures/design/counterweight_mass.png",
+        counterweight_pdf="figures/design/counterweight_mass.pdf",
+    log:
+        "logs/plot_design_figures.log",
+    params:
+        presets=PRESETS,
+    script:
+        "workflow/scripts/plot_design_figures.py"
+
+
+if Path(workflow.basedir, "rules/report.smk").exists():
+
+    include: "rules/report.smk"

@@ -30,9 +30,9 @@ def _get(cfg: dict, dotted: str):
     return cfg
 
 
-def row(path: Path) -> dict:
-    """Case, key parameters and extracted metrics of one run file."""
-    ds = xr.load_dataset(path, engine="netcdf4")
+def row(path: Path, ds: xr.Dataset | None = None) -> dict:
+    """Case, key parameters and extracted metrics of one run file (``ds``: its dataset, if already loaded)."""
+    ds = xr.load_dataset(path, engine="netcdf4") if ds is None else ds
     cfg = yaml.safe_load(ds.attrs["config_yaml"])
     out = {"case": ds.attrs["case"]}
     out.update({col: _get(cfg, key) for col, key in PARAMETERS.items()})
@@ -51,6 +51,19 @@ def find_runs(folder) -> list[Path]:
     return sorted(p for p in folder.rglob("*.nc") if p.name != "catalog.nc" and not p.name.startswith("."))
 
 
+def write(df: pd.DataFrame, output, title: str) -> None:
+    """Write a catalog as ``output`` (CSV) and the same name with ``.nc``, each atomically."""
+    output = Path(output)
+    output.parent.mkdir(parents=True, exist_ok=True)
+    tmp = output.with_name(f".{output.name}.tmp")
+    df.to_csv(tmp, index=False)
+    tmp.replace(output)
+    ds = xr.Dataset.from_dataframe(df.rename_axis("run"))
+    ds.attrs.update(provenance())
+    ds.attrs["title"] = title
+    write_netcdf(ds, output.with_suffix(".nc"))
+
+
 def collect(folder, output=None) -> pd.DataFrame:
     """Catalog of ``folder`` as a DataFrame; with ``output`` (``.csv``) also writes CSV and NetCDF beside it."""
     runs = find_runs(folder)
@@ -58,13 +71,5 @@ def collect(folder, output=None) -> pd.DataFrame:
         raise FileNotFoundError(f"no run NetCDF files under {folder}")
     df = pd.DataFrame([row(p) for p in runs])
     if output is not None:
-        output = Path(output)
-        output.parent.mkdir(parents=True, exist_ok=True)
-        tmp = output.with_name(f".{output.name}.tmp")
-        df.to_csv(tmp, index=False)
-        tmp.replace(output)
-        ds = xr.Dataset.from_dataframe(df.rename_axis("run"))
-        ds.attrs.update(provenance())
-        ds.attrs["title"] = f"sepipe run catalog of {folder}"
-        write_netcdf(ds, output.with_suffix(".nc"))
+        write(df, output, f"sepipe run catalog of {folder}")
     return df

@@ -31,13 +31,31 @@ def period_from_crossings(t, x, hysteresis: float = 0.2) -> float:
     return float((times[-1] - times[0]) / (len(times) - 1))
 
 
+def _misfits(t, x, w):
+    """Least-squares misfit of c + a cos(w t) + b sin(w t) to ``x`` (mean removed), for every w at once."""
+    arg = np.outer(w, t)
+    c, s = np.cos(arg), np.sin(arg)
+    n = float(t.size)
+    sc, ss = c.sum(1), s.sum(1)
+    G = np.empty((w.size, 3, 3))
+    G[:, 0, 0] = n
+    G[:, 0, 1] = G[:, 1, 0] = sc
+    G[:, 0, 2] = G[:, 2, 0] = ss
+    G[:, 1, 1] = np.einsum("kt,kt->k", c, c)
+    G[:, 2, 2] = np.einsum("kt,kt->k", s, s)
+    G[:, 1, 2] = G[:, 2, 1] = np.einsum("kt,kt->k", c, s)
+    rhs = np.stack([np.full(w.size, x.sum()), c @ x, s @ x], axis=1)
+    coef = np.linalg.solve(G, rhs[..., None])[..., 0]
+    return float(x @ x) - np.einsum("ki,ki->k", coef, rhs)
+
+
 def dominant_period(t, x, shortest: float | None = None, longest: float | None = None) -> float:
     """Period of the sinusoid c + a cos(w t) + b sin(w t) that best fits ``x`` in least squares.
 
-    A periodogram of the whole window (Lomb-Scargle in spirit): the fit is scanned over w on a grid 20x finer
-    than the window's Fourier resolution, then refined with a bounded scalar minimisation. Periods are sought
-    between ``shortest`` (default 4 samples) and ``longest`` (default the window). Returns NaN for a constant
-    signal.
+    A periodogram of the whole window (Lomb-Scargle in spirit): the misfit is scanned over w on a grid 5x
+    finer than the window's Fourier resolution (normal equations, vectorised over w), then refined with a
+    bounded scalar minimisation. Periods are sought between ``shortest`` (default 4 samples) and
+    ``longest`` (default the window). Returns NaN for a constant signal.
     """
     t = np.asarray(t, float)
     x = np.asarray(x, float) - np.mean(x)
@@ -46,17 +64,12 @@ def dominant_period(t, x, shortest: float | None = None, longest: float | None =
     span = t[-1] - t[0]
     shortest = 4.0 * (t[1] - t[0]) if shortest is None else shortest
     longest = span if longest is None else longest
-
-    def misfit(w):
-        A = np.column_stack([np.ones_like(t), np.cos(w * t), np.sin(w * t)])
-        coef, *_ = np.linalg.lstsq(A, x, rcond=None)
-        return float(np.sum((x - A @ coef) ** 2))
-
     w_lo, w_hi = 2 * np.pi / longest, 2 * np.pi / shortest
-    grid = np.arange(w_lo, w_hi, 2 * np.pi / span / 20.0)
-    k = int(np.argmin([misfit(w) for w in grid]))
+    grid = np.arange(w_lo, w_hi, 2 * np.pi / span / 5.0)
+    k = int(np.argmin(_misfits(t, x, grid)))
     lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
-    res = minimize_scalar(misfit, bounds=(lo, hi), method="bounded", options={"xatol": 1e-10})
+    res = minimize_scalar(lambda w: _misfits(t, x, np.array([w]))[0], bounds=(lo, hi), method="bounded",
+                          options={"xatol": 1e-10})
     return float(2 * np.pi / res.x)
 
 

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pandas as pd
 from omegaconf import DictConfig
 
 from .config import compose
@@ -34,14 +35,20 @@ def run_case(overrides: list[str], outdir, only: list[str] | None = None) -> lis
     """Run every sweep member of the case chosen by ``overrides`` into ``outdir/<label>.nc``.
 
     All members are composed and validated before the first simulation, so a bad value fails before any
-    file is written. Then ``outdir/catalog.csv`` and ``catalog.nc`` are written (see :mod:`sepipe.catalog`).
+    file is written. Then ``outdir/catalog.csv`` and ``catalog.nc`` list exactly these runs (a file left
+    over from an older sweep in the same folder is not cataloged).
     """
-    from .catalog import collect
+    from . import catalog
+    from .api import simulate
 
     outdir = Path(outdir)
     base = compose(overrides)
     members = [(label, compose(overrides + extra)) for label, extra in sweep_members(base)
                if only is None or label in only]
-    paths = [run_one(cfg, outdir / f"{label}.nc") for label, cfg in members]
-    collect(outdir, outdir / "catalog.csv")
+    rows, paths = [], []
+    for label, cfg in members:
+        ds = simulate(cfg)
+        paths.append(write_netcdf(ds, outdir / f"{label}.nc"))
+        rows.append(catalog.row(paths[-1], ds))
+    catalog.write(pd.DataFrame(rows), outdir / "catalog.csv", f"sepipe run catalog of {outdir}")
     return paths

@@ -25,10 +25,13 @@ def force_scale(model: Model) -> float:
     return float(np.linalg.norm(model.g_el))
 
 
-def solve_equilibrium(model: Model, q0=None, rtol: float = 1e-13, max_iter: int = 30) -> Equilibrium:
+def solve_equilibrium(model: Model, q0=None, rtol: float = 1e-13, step_tol_m: float = 1e-6,
+                      max_iter: int = 30) -> Equilibrium:
     """Newton iteration for Q(q) = 0 starting at ``q0`` (default q = 0).
 
-    Converged when |Q| <= rtol * |g_el|, the scale of the cancelling tension terms. Raises RuntimeError
+    Converged when |Q| <= rtol * |g_el| (the scale of the cancelling tension terms), or when a Newton step
+    moves no coordinate by more than ``step_tol_m`` (m): with quadratic convergence the residual is then at
+    round-off, which for thousands of finite elements lies above rtol * |g_el|. Raises RuntimeError
     otherwise: an unconverged equilibrium is never returned.
     """
     q = np.zeros(model.n) if q0 is None else np.array(q0, dtype=float)
@@ -42,5 +45,8 @@ def solve_equilibrium(model: Model, q0=None, rtol: float = 1e-13, max_iter: int 
         H = model.stiffness(q)
         dq = spla.spsolve(H.tocsc(), Q) if sp.issparse(H) else np.linalg.solve(H, Q)
         q = q + dq
+        if np.max(np.abs(dq)) <= step_tol_m:
+            res = float(np.linalg.norm(model.generalized_force(q)))
+            return Equilibrium(q=q, residual_at_zero=r_zero, residual=res, iterations=it + 1)
     raise RuntimeError(f"equilibrium: Newton did not converge in {max_iter} iterations "
                        f"(|Q| = {res:.3e} N, target {rtol * scale:.3e} N)")

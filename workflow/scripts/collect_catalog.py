@@ -1,8 +1,15 @@
-"""Snakemake rule collect_catalog: one table of every run of the reproduction."""
+"""Snakemake rule collect_catalog: one table of every run of the reproduction.
+
+Concatenates the per-case catalogs written by simulate_case (their metrics are current: the library
+modules are inputs of simulate_case) instead of re-reading every NetCDF.
+"""
 from pathlib import Path
 
-from sepipe.catalog import collect
+import pandas as pd
 
-sm = snakemake  # noqa: F821
-df = collect(Path("data/runs"), Path(sm.output[0]))
-Path(sm.log[0]).write_text(f"{len(df)} runs\n")
+from sepipe import catalog
+
+sm = snakemake  # noqa: F821  (injected by Snakemake)
+df = pd.concat([pd.read_csv(p) for p in sm.input], ignore_index=True).sort_values("path", ignore_index=True)
+catalog.write(df, sm.output[0], "sepipe run catalog of data/runs")
+Path(sm.log[0]).write_text(f"{len(df)} runs from {len(sm.input)} case catalogs\n")

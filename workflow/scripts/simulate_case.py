@@ -1,12 +1,20 @@
 """Snakemake rule simulate_case: every sweep member of one case under one preset, then its catalog."""
 import logging
+import math
 from pathlib import Path
 
-from sepipe.runner import run_case
+from sepipe.config import compose
+from sepipe.runner import run_case, sweep_members
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)
 outdir = Path(sm.output[0]).parent
 overrides = [f"constants={sm.wildcards.preset}", f"case={sm.wildcards.case}", *sm.params.overrides]
-paths = run_case(overrides, outdir)
+only = None
+if sm.params.get("values") is not None:  # a reduced sweep (tiny config): the members with these values
+    base = compose(overrides)
+    wanted = [float(v) for v in sm.params["values"]]
+    only = [label for (label, _), v in zip(sweep_members(base), base.sweep["values"])
+            if any(math.isclose(float(v), w, rel_tol=1e-9) for w in wanted)]
+paths = run_case(overrides, outdir, only=only)
 logging.info("wrote %d runs to %s", len(paths), outdir)

@@ -1,0 +1,51 @@
+# Reproduction report (issue "Reproduction report"): included from the Snakefile, which defines PRESETS and
+# REPORT_TARGETS before the include and puts REPORT_TARGETS into rule all.
+REPORT_CASES = [c for c in ["station_mass", "counterweight_mass", "climber_mass", "station_offset",
+                             "convergence", "convergence_fem"] if c in CASES]
+REPORT_CONFIG = ["conf/config.yaml", "conf/constants/thesis.yaml", "conf/constants/consistent.yaml",
+                 "conf/case/baseline.yaml", "conf/case/station_offset.yaml"]
+
+REPORT_CODE = ["src/sepipe/sensitivity.py", "src/sepipe/report.py"]  # editing them reruns the report
+
+REPORT_TARGETS.append("report/REPRODUCTION.md")
+# plot_figures' figures/{preset}/fig_4_XX.png, linked from the report
+REPORT_FIGURES = [f for f in FIGURE_FILES if f.endswith(".png")]
+
+
+rule compute_sensitivity:
+    input:
+        REPORT_CONFIG,
+        REPORT_CODE,
+    output:
+        sensitivity="data/report/sensitivity.csv",
+        attribution="data/report/attribution.csv",
+        design_checks="data/report/design_checks.csv",
+        linear_periods="data/report/linear_periods.csv",
+    log:
+        "logs/compute_sensitivity.log",
+    params:
+        overrides=OVERRIDES,  # the pipeline's overrides (a tiny DAG test shrinks the runs with them)
+    script:
+        "../workflow/scripts/compute_sensitivity.py"
+
+
+rule make_report:
+    input:
+        config=REPORT_CONFIG,
+        code=REPORT_CODE,
+        runs=expand("data/runs/{preset}/{case}/catalog.csv", preset=PRESETS, case=REPORT_CASES),
+        sensitivity="data/report/sensitivity.csv",
+        attribution="data/report/attribution.csv",
+        design="data/report/design_checks.csv",
+        linear="data/report/linear_periods.csv",
+        figures=REPORT_FIGURES,
+    output:
+        report="report/REPRODUCTION.md",
+        fig_station_mass="report/figures/station_mass.png",
+        fig_convergence="report/figures/convergence.png",
+        tables="data/report/thesis_tables.csv",
+        convergence="data/report/convergence.csv",
+    log:
+        "logs/make_report.log",
+    script:
+        "../workflow/scripts/make_report.py"

@@ -1,0 +1,210 @@
+"""The Snakemake DAG end to end on the tiny config (tests/pipeline_tiny.yaml), in a copy of the workflow.
+
+The workflow (Snakefile, conf/, workflow/, rules/, profiles/, src/) is copied to a temporary folder and run with
+``python -m snakemake -j2 --configfile pipeline_tiny.yaml`` there; ``SEPIPE_CONF_DIR`` points the jobs at the
+copied conf/. Both presets, every case but climber_position, N = 2, 2 h runs at 5 min, reduced sweeps: the
+DAG takes about 30 s on 2 idle cores (jobs are dominated by Python start-up), the whole module about 40 s.
+A 2 h run is shorter than the 5.5 h first period, so the tiny tables' T_s sit at the 2 h window bound: they
+check the pipeline's reproducibility, not the physics (the full tables in data/tables/ do that).
+
+Regenerated tables are compared with the committed ones in ``data/reference/tiny/{preset}/``. After an
+intended change of the physics or of a table, regenerate them with
+``SEPIPE_UPDATE_REFERENCE=1 .venv/bin/pytest tests/test_pipeline.py`` and commit the diff with the change.
+
+Tolerance: rtol = 1e-6, atol = 1e-6 (in each column's unit: km, h, t, kN, %). The runs integrate with
+rtol = 1e-9 and atol = 1e-4 m (1e-7 km); equilibria and linear modes are solved to round-off; periods are
+least-squares fits and amplitudes extremes of the same samples. A rebuild on the same software stack
+reproduces the files bit for bit; another BLAS or numpy changes summation order at ~1e-13, which the
+adaptive step control amplifies at most to the integrator tolerance (~1e-9). 1e-6 leaves a margin of 1000
+and still fails on any change of an input by more than about one part in a million. atol covers the
+consistent preset's runs at rest: round-off "amplitudes" of ~1e-7 km that are not reproducible (their
+periods are NaN in the tables for that reason).
+"""
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+TINY = REPO / "tests" / "pipeline_tiny.yaml"
+REFERENCE = REPO / "data" / "reference" / "tiny"
+PRESETS = ("thesis", "consistent")
+REFERENCE_TABLES = ("table_4_1", "table_4_2", "table_4_3", "table_4_4", "design", "convergence",
+                    "convergence_summary")
+RTOL, ATOL = 1e-6, 1e-6
+TIMEOUT_S = 600
+
+
+def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
+    """``python -m snakemake ARGS --configfile pipeline_tiny.yaml`` in ``workdir``; stdout+stderr merged."""
+    env = dict(os.environ, SEPIPE_CONF_DIR=str(workdir / "conf"))
+    return subprocess.run([sys.executable, "-m", "snakemake", *args, "--configfile", "pipeline_tiny.yaml"],
+                          cwd=workdir, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          timeout=TIMEOUT_S)
+
+
+def job_counts(output: str) -> dict[str, int]:
+    """Rule -> job count from Snakemake's "Job stats" table ({} when there is nothing to do)."""
+    counts = {}
+    if "Job stats:" not in output:
+        return counts
+    for line in output.split("Job stats:", 1)[1].splitlines()[3:]:
+        m = re.match(r"^(\w+)\s+(\d+)$", line.strip())
+        if not m:
+            break
+        counts[m.group(1)] = int(m.group(2))
+    counts.pop("total", None)
+    return counts
+
+
+@pytest.fixture(scope="module")
+def dag(tmp_path_factory):
+    """The tiny DAG run twice in a fresh copy of the workflow: (workdir, first run, second run)."""
+    work = tmp_path_factory.mktemp("dag")
+    shutil.copy2(REPO / "Snakefile", work / "Snakefile")
+    shutil.copy2(TINY, work / "pipeline_tiny.yaml")
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "*.egg-info")
+    # src/ only as files that rules may list as inputs; the jobs import the installed (editable) sepipe
+    for folder in ("conf", "workflow", "rules", "profiles", "src"):
+        if (REPO / folder).is_dir():
+            shutil.copytree(REPO / folder, work / folder, ignore=ignore)
+    first = snakemake(work, "-j2")
+    assert first.returncode == 0, first.stdout[-6000:]
+    second = snakemake(work, "-j2")
+    return work, first, second
+
+
+def test_dag_runs_and_second_run_has_nothing_to_do(dag):
+    _, first, second = dag
+    counts = job_counts(first.stdout)
+    for rule in ("simulate_case", "collect_catalog", "make_tables", "compute_convergence", "plot_convergence",
+                 "plot_figures", "plot_design_figures"):
+        assert counts.get(rule, 0) >= 1, f"{rule} did not run: {counts}"
+    assert counts["simulate_case"] == 2 * 7  # both presets x the 7 cases of the tiny config
+    assert second.returncode == 0, second.stdout[-3000:]
+    reasons = [line.strip() for line in second.stdout.splitlines()
+               if re.match(r"\s*(local)?rule \w+:|\s*reason:", line)]
+    assert "Nothing to be done" in second.stdout, "second run is not empty:\n" + "\n".join(reasons)
+
+
+def test_tables_and_figures_exist_with_expected_rows(dag):
+    work = dag[0]
+    for preset in PRESETS:
+        tables = work / "data" / "tables" / preset
+        t41 = pd.read_csv(tables / "table_4_1.csv")
+        assert t41["m_s_t"].tolist() == [50.0, 200.0, 500.0]  # the tiny station_mass sweep
+        assert t41["T_s_thesis_h"].tolist() == [4.53, 4.80, 5.33]  # Table 4.1
+        assert pd.read_csv(tables / "table_4_2.csv")["A_s_thesis_km"].tolist() == [2.2, 2.65, 3.85]
+        assert pd.read_csv(tables / "table_4_3.csv")["m_e_kg"].tolist() == [100.0, 500.0, 1000.0]
+        t44 = pd.read_csv(tables / "table_4_4.csv")
+        assert t44["m_c_thesis_t"].tolist() == [330.0] * 3 + [300.0, 313.5, 346.5, 360.0]  # Table 4.4
+        conv = pd.read_csv(tables / "convergence.csv")
+        assert conv.groupby("source")["resolution"].apply(list).to_dict() == {
+            "assumed_modes_simulated": [1, 2, 3], "fem_simulated": [25, 50], "fem_linear_modes": [100, 200]}
+        assert (tables / "table_4_1.md").read_text().startswith("**Table 4.1")
+        for k in range(1, 15):
+            for ext in ("png", "pdf"):
+                assert (work / "figures" / preset / f"fig_4_{k:02d}.{ext}").stat().st_size > 1000
+        assert (work / "figures" / preset / "convergence.png").exists()
+    for name in ("area_tension", "counterweight_mass"):
+        assert (work / "figures" / "design" / f"{name}.pdf").exists()
+    catalog = pd.read_csv(work / "data" / "catalog.csv")
+    assert len(catalog) == 2 * (1 + 3 + 4 + 3 + 1 + 3 + 2)  # presets x runs of the tiny sweeps
+
+
+@pytest.mark.parametrize("preset", PRESETS)
+@pytest.mark.parametrize("name", REFERENCE_TABLES)
+def test_tables_match_committed_reference(dag, preset, name):
+    produced = dag[0] / "data" / "tables" / preset / f"{name}.csv"
+    reference = REFERENCE / preset / f"{name}.csv"
+    if os.environ.get("SEPIPE_UPDATE_REFERENCE") == "1":
+        reference.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(produced, reference)
+        pytest.skip(f"reference {reference} rewritten")
+    ours, ref = pd.read_csv(produced), pd.read_csv(reference)
+    assert list(ours.columns) == list(ref.columns)
+    assert len(ours) == len(ref)
+    for col in ref.columns:
+        if pd.api.types.is_numeric_dtype(ref[col]):
+            np.testing.assert_allclose(ours[col].to_numpy(float), ref[col].to_numpy(float), rtol=RTOL,
+                                       atol=ATOL, err_msg=f"{preset}/{name}.csv column {col}")
+        else:
+            assert ours[col].astype(str).tolist() == ref[col].astype(str).tolist(), col
+
+
+def test_editing_a_case_reruns_only_its_dependents(dag):
+    """An edit of conf/case/climber_mass.yaml reruns that case under each preset and what reads it: tables,
+    figures, catalog (and the report), not the other cases, the convergence study or the design figures.
+
+    Snakemake >= 9.18 compares checksums of small inputs, so a bare ``touch`` (same content) reruns nothing;
+    the test changes the content, then restores it and its mtime.
+    """
+    work = dag[0]
+    case = work / "conf" / "case" / "climber_mass.yaml"
+    text, before = case.read_bytes(), case.stat()
+    try:
+        case.write_bytes(text + b"# edited by tests/test_pipeline.py\n")
+        dry = snakemake(work, "-n")
+    finally:
+        case.write_bytes(text)
+        os.utime(case, ns=(before.st_atime_ns, before.st_mtime_ns))
+    assert dry.returncode == 0, dry.stdout[-3000:]
+    counts = job_counts(dry.stdout)
+    assert counts.get("simulate_case") == len(PRESETS), counts  # climber_mass under each preset only
+    assert counts.get("make_tables") == len(PRESETS) and counts.get("plot_figures") == len(PRESETS)
+    assert counts.get("collect_catalog") == 1
+    for rule in ("compute_convergence", "plot_convergence", "plot_design_figures"):
+        assert rule not in counts, counts
+    assert "case=climber_mass" in dry.stdout and "case=station_mass" not in dry.stdout
+    assert "Nothing to be done" in snakemake(work, "-n").stdout  # restored: up to date again
+
+
+def test_slurm_profile_dry_run(dag):
+    """The SLURM profile parses and plans every job without sbatch on this machine."""
+    dry = snakemake(dag[0], "-n", "--forceall", "--profile", "profiles/slurm")
+    assert dry.returncode == 0, dry.stdout[-3000:]
+    assert "Using profile profiles/slurm" in dry.stdout
+    assert job_counts(dry.stdout).get("simulate_case") == 2 * 7
+
+
+def test_lint_of_the_snakefile_is_clean_but_for_conda(dag):
+    """``snakemake --lint``: the Snakefile's only lints are the per-rule conda/container advice (the project
+    runs in its own venv). Lints of included files (rules/*.smk) belong to their authors and are skipped."""
+    out = snakemake(dag[0], "--lint").stdout
+    problems, current = [], None
+    for line in out.splitlines():
+        if line.startswith("Lints for"):
+            current = line if re.search(r"[/ ]Snakefile\)?:$", line) else None
+        elif current and line.strip().startswith("* ") and "conda environment or container" not in line:
+            problems.append(f"{current} {line.strip()}")
+    assert "Lints for rule simulate_case" in out
+    assert not problems, "\n".join(problems)
+
+
+def test_every_thesis_figure_names_an_existing_sweep_member():
+    """plotting.FIGURES -> file names via runner.member_label match the members of the full case sweeps,
+    e.g. Fig. 4.6 (m_c = 300 t) is counterweight_mass/scale-0.909091.nc."""
+    import yaml
+
+    from sepipe.plotting import FIGURES
+    from sepipe.runner import member_label
+
+    assert sorted(FIGURES) == [f"4_{k:02d}" for k in range(1, 15)]
+    for fig_id, spec in FIGURES.items():
+        if spec.case is None:
+            continue
+        sweep = yaml.safe_load((REPO / "conf" / "case" / f"{spec.case}.yaml").read_text()).get("sweep") or {}
+        if spec.value is None:
+            assert not sweep, fig_id
+            continue
+        labels = [member_label(sweep["key"], v) for v in sweep["values"]]
+        assert member_label(sweep["key"], spec.value) in labels, (fig_id, labels)
+    assert member_label("counterweight.scale", FIGURES["4_06"].value) == "scale-0.909091"
