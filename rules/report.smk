@@ -29,6 +29,18 @@ rule compute_sensitivity:
         "../workflow/scripts/compute_sensitivity.py"
 
 
+rule compute_printed_variant:
+    input:
+        REPORT_CONFIG,
+        "src/sepipe/printed.py",
+    output:
+        "data/report/printed_variant.csv",
+    log:
+        "logs/compute_printed_variant.log",
+    script:
+        "../workflow/scripts/compute_printed_variant.py"
+
+
 rule make_report:
     input:
         config=REPORT_CONFIG,
@@ -38,6 +50,7 @@ rule make_report:
         attribution="data/report/attribution.csv",
         design="data/report/design_checks.csv",
         linear="data/report/linear_periods.csv",
+        printed="data/report/printed_variant.csv",
         figures=REPORT_FIGURES,
     output:
         report="report/REPRODUCTION.md",

@@ -846,6 +846,42 @@ def report(hypotheses: list[Hypothesis] | None = None, search: bool = True) -> s
     return "\n".join(out)
 
 
+def forensic_table(base: Params | None = None) -> "pd.DataFrame":
+    """The report's table: the corrected equations vs the literal upper index, against the published rows.
+
+    Long format, one row per (hypothesis, quantity, case): ``published`` and ``value`` in h or km. The
+    literal-index row with the fitted counterweight offset (:func:`offset_fit`) is the third hypothesis.
+    """
+    import pandas as pd
+
+    from . import published
+
+    base = thesis_params() if base is None else base
+    f = frozenset
+    hyps = [Hypothesis("corrected equations (= sepipe.model)", "reference"),
+            Hypothesis("literal upper index j = N+1..2N", "printed", f({LIT}))]
+    res = [measure(h, base) for h in hyps]
+    dm = offset_fit(res[1], base, hyps[1])
+    res.append(measure(Hypothesis(f"literal upper index, m_c {dm / TONNE:+.2f} t (fitted)", "fit", f({LIT}),
+                                  dm_c=dm), base))
+    Tp, Ap, cwT, cwA = _published()
+    rows = []
+    for r in res:
+        label = r["hypothesis"].label
+        for k, ms in enumerate(published.STATION_MASS_T):
+            case = f"m_s = {ms:g} t"
+            rows += [(label, "T_s dominant (h)", case, Tp[k], r["T"][k]),
+                     (label, "T_1 linear (h)", case, Tp[k], r["T1"][k]),
+                     (label, "A_s (km)", case, Ap[k], r["A"][k])]
+        for k, mc in enumerate(published.COUNTERWEIGHT_ROWS):
+            case = f"m_c = {mc:g} t, m_s = 200 t"
+            rows += [(label, "T_s dominant (h)", case, cwT[k], r["cw_T"][k]),
+                     (label, "A_s (km)", case, cwA[k], r["cw_A"][k])]
+        rows.append((label, "upper-ribbon amplitude (km)", "m_s = 50 t", published.UPPER_AMPLITUDE_50T_KM,
+                     r["Aup50"]))
+    return pd.DataFrame(rows, columns=["hypothesis", "quantity", "case", "published", "value"])
+
+
 def main(argv: list[str] | None = None) -> None:
     """Command line: print the markdown report."""
     ap = argparse.ArgumentParser(prog="python -m sepipe.printed",

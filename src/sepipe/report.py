@@ -654,7 +654,43 @@ def design_markdown(design) -> str:
     return table + "\n\n" + text
 
 
-def build_report(cat, sens, attr, design, linear, figure_paths=(), own_figures=(), meta=None) -> str:
+def printed_markdown(forensic: pd.DataFrame) -> str:
+    """Section on the printed equations: which reading of section 3.3 gives the published numbers."""
+    if forensic is None or forensic.empty:
+        return "_Not computed (rule `compute_printed_variant`)._"
+    hyps = list(dict.fromkeys(forensic["hypothesis"]))
+    rows = []
+    for (quantity, case), grp in forensic.groupby(["quantity", "case"], sort=False):
+        vals = grp.set_index("hypothesis")["value"]
+        pub_v = float(grp["published"].iloc[0])
+        cells = []
+        for h in hyps:
+            v = float(vals.get(h, float("nan")))
+            cells.append(f"{_f(v)} ({_dev(v, pub_v):+.1f} %)" if math.isfinite(v) else "—")
+        rows.append([case, quantity, _f(pub_v)] + cells)
+    lit = forensic[forensic["hypothesis"] == hyps[1]]
+    ref = forensic[forensic["hypothesis"] == hyps[0]]
+
+    def rms(df, quantity):
+        d = df[df["quantity"] == quantity]
+        return float(np.sqrt(np.mean((100 * (d["value"] / d["published"] - 1)) ** 2)))
+
+    text = (
+        "The thesis prints its equations of motion in nondimensional matrix form (3.57-3.86). "
+        "`sepipe.printed` types them in term by term, with one switch per typo (docs/printed_equations.md); with "
+        "every switch off it is the same system as `sepipe.model` (tested to 1e-13). The printed upper-ribbon "
+        "entries use the global index j = N+1..2N inside phi_j(xi_2), (-1)^(j+1) and (j - 1/2); coded as written, "
+        "the upper ribbon is described by sin((j - 1/2) pi xi_2) with j = N+1..2N, i.e. without its N lowest "
+        "shapes, and it becomes about (N + 1/2)^2 / (1/2)^2 times stiffer. That single reading reproduces the "
+        f"published periods: RMS deviation of T_s from Tables 4.1 and 4.4 {rms(lit, 'T_s dominant (h)'):.1f} % "
+        f"against {rms(ref, 'T_s dominant (h)'):.1f} % for the corrected equations. The amplitudes of Table 4.2 "
+        "then sit about 1 km high at every mass, a static offset that a 0.1 % change of the counterweight "
+        "removes (third column, fitted). Thesis preset, N = 5, 24 h from rest.\n\n")
+    return text + md_table(["case", "quantity", "published"] + hyps, rows)
+
+
+def build_report(cat, sens, attr, design, linear, figure_paths=(), own_figures=(), meta=None,
+                 forensic=None) -> str:
     """The whole ``REPRODUCTION.md`` as a string."""
     tab = thesis_tables(cat)
     conv = convergence_table(cat)
@@ -678,6 +714,7 @@ def build_report(cat, sens, attr, design, linear, figure_paths=(), own_figures=(
         "## Tables 4.1-4.4\n\n" + tables_markdown(tab),
         "## Figures 4.1-4.14\n\nThe thesis text carries no images; its caption and paragraph numbers are set beside "
         "ours from the same runs as the tables.\n\n" + figures_markdown(cat, design, figure_paths, own_figures),
+        "## Where the published numbers come from: the printed equations\n\n" + printed_markdown(forensic),
         "## Why the thesis' station oscillates when started from rest\n\n" + cause_markdown(sens, attr, design),
         "## Sensitivity of the thesis baseline (one change at a time)\n\n" + sensitivity_markdown(sens, attr, design),
         "## Convergence: 'the system converges by N = 5'\n\n" + convergence_markdown(conv, verdict, linear),
