@@ -70,22 +70,23 @@ def bench_pipeline() -> dict:
     """Full `snakemake -j2` from clean in a temporary copy of the workflow."""
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        for item in ("Snakefile", "conf", "workflow", "rules"):
+        for item in ("Snakefile", "conf", "workflow", "rules", "src"):
             src = ROOT / item
             if src.is_dir():
                 shutil.copytree(src, tmp / item)
             elif src.exists():
                 shutil.copy(src, tmp / item)
         env = dict(os.environ, SEPIPE_CONF_DIR=str(tmp / "conf"))
+        plan = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--quiet", "rules"], cwd=tmp, env=env,
+                              capture_output=True, text=True)
+        totals = [ln.split()[-1] for ln in (plan.stdout + plan.stderr).splitlines() if ln.startswith("total")]
+        jobs = int(totals[0]) if totals else 0
         t0 = time.perf_counter()
         res = subprocess.run([sys.executable, "-m", "snakemake", "-j2", "--quiet", "rules"], cwd=tmp, env=env,
                              capture_output=True, text=True)
         wall = time.perf_counter() - t0
         if res.returncode != 0:
             raise RuntimeError(res.stderr[-2000:])
-        logs = sorted((tmp / ".snakemake" / "log").glob("*.log"))
-        text = logs[-1].read_text() if logs else ""
-        jobs = text.count("localrule ") + text.count("\nrule ")
         peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     # start-up cost of one job: the imports of a rule script in a fresh interpreter
     t0 = time.perf_counter()
