@@ -42,12 +42,17 @@ def test_single_run_writes_netcdf_that_round_trips_with_units(tmp_path):
     (["ribbon.length_km=30000"], "ribbon.length_km"),
     (["climber.mass_kg=500", "climber.position_km=-3"], "climber.position_km"),
     (["-m", "station.mass_t=50,-1"], "station.mass_t"),
+    (["model.method=fem", "sim.backend=cyrk"], "sim.backend"),
+    (["sim.output_step_min=7"], "sim.output_step_min"),
+    (["-cn", "config", "model.n_modes=0"], "model.n_modes"),
 ])
 def test_bad_input_exits_nonzero_with_one_line_and_no_file(tmp_path, bad, key):
     out = tmp_path / "x.nc"
     args = [*SHORT, *bad] + ([] if "-m" in bad else [f"output={out}"])
-    if "-m" in args:  # Hydra wants -m before the overrides
-        args = ["-m", *[a for a in args if a != "-m"]]
+    for flag, n in (("-m", 1), ("-cn", 2)):  # Hydra flags go before the overrides
+        if flag in args:
+            k = args.index(flag)
+            args = args[k:k + n] + args[:k] + args[k + n:]
     res = run(args, tmp_path)
     assert res.returncode != 0
     lines = [ln for ln in res.stderr.strip().splitlines() if ln]
@@ -74,3 +79,18 @@ def test_collect_on_empty_folder_fails_clearly(tmp_path):
     exe = shutil.which("sepipe-collect", path=str(BIN)) or "sepipe-collect"
     res = subprocess.run([exe, str(tmp_path)], capture_output=True, text=True, timeout=60)
     assert res.returncode == 2 and "no run NetCDF" in res.stderr
+
+
+def test_collect_skips_its_own_catalog_and_foreign_files_and_names_unreadable_ones(tmp_path):
+    res = run(["output=a/run.nc", f"hydra.run.dir={tmp_path / 'hydra'}", *SHORT], tmp_path)
+    assert res.returncode == 0, res.stderr
+    xr.Dataset({"x": ("t", [1.0, 2.0])}).to_netcdf(tmp_path / "a" / "foreign.nc", engine="netcdf4")
+    exe = shutil.which("sepipe-collect", path=str(BIN)) or "sepipe-collect"
+    for _ in range(2):  # the second pass must not read the first pass's own x.nc as a run
+        res = subprocess.run([exe, str(tmp_path / "a"), "-o", str(tmp_path / "a" / "x.csv")],
+                             capture_output=True, text=True, timeout=120)
+        assert res.returncode == 0, res.stderr
+        assert len(pd.read_csv(tmp_path / "a" / "x.csv")) == 1
+    (tmp_path / "a" / "broken.nc").write_text("not netcdf")
+    res = subprocess.run([exe, str(tmp_path / "a")], capture_output=True, text=True, timeout=120)
+    assert res.returncode == 2 and "broken.nc" in res.stderr and len(res.stderr.strip().splitlines()) == 1

@@ -149,6 +149,9 @@ def test_climber_force_sign(design_mod, p_consistent):
     assert design_mod.climber_force(p, 20000 * KM) < 0
     assert design_mod.climber_force(p, 60000 * KM) > 0
     assert abs(design_mod.climber_force(p, geo)) < 1e-12 * p.m_e * p.mu / p.R_G**2
+    # the case's own climber sits at R + (1 + eps0) d_e, not at R + d_e
+    at = p.with_(d_e=geo / (1 + p.eps0))
+    assert abs(design_mod.climber_force(at)) < 1e-12 * p.m_e * p.mu / p.R_G**2
 
 
 def test_counterweight_increment_ratio(design_mod, p_consistent):

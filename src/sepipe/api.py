@@ -5,6 +5,8 @@ Thin layer between the configuration (thesis units) and the SI numerical core.
 from __future__ import annotations
 
 import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
 import xarray as xr
 from omegaconf import DictConfig
 
@@ -58,11 +60,13 @@ def initial_state(cfg: DictConfig, model: Model, eq_q: np.ndarray, mo) -> tuple[
         station = model.probes["station"]
         if Shape(s.initial_shape) is Shape.static_load:
             H = model.stiffness(q0)
-            H = H.toarray() if hasattr(H, "toarray") else H
-            shape = np.linalg.solve(H, station)
+            shape = spla.spsolve(H.tocsc(), station) if sp.issparse(H) else np.linalg.solve(H, station)
         else:
             shape = mo.shapes[:, 0]
-        q0 = q0 + shape * offset / (station @ shape)
+        moved = station @ shape
+        if abs(moved) < 1e-12 * np.linalg.norm(shape):
+            raise ValueError(f"sim.initial_shape: the {Shape(s.initial_shape).value} shape does not move the station")
+        q0 = q0 + shape * offset / moved
     return q0, np.zeros(model.n)
 
 

@@ -7,7 +7,7 @@ import pandas as pd
 import xarray as xr
 import yaml
 
-from .dataset import provenance, write_netcdf
+from .dataset import atomic_output, provenance
 from .metrics import run_metrics
 
 PARAMETERS = {  # column -> dotted config key
@@ -15,12 +15,20 @@ PARAMETERS = {  # column -> dotted config key
     "method": "model.method",
     "n_modes": "model.n_modes",
     "n_elements": "model.n_elements",
+    "n_quad": "model.n_quad",
     "station_mass_t": "station.mass_t",
     "counterweight_scale": "counterweight.scale",
     "climber_mass_kg": "climber.mass_kg",
     "climber_position_km": "climber.position_km",
+    "climber_radial_inertia": "climber.radial_inertia",
+    "initial": "sim.initial",
     "initial_station_offset_km": "sim.initial_station_offset_km",
+    "initial_shape": "sim.initial_shape",
     "duration_h": "sim.duration_h",
+    "solver": "sim.solver",
+    "backend": "sim.backend",
+    "rtol": "sim.rtol",
+    "atol_m": "sim.atol_m",
 }
 
 
@@ -38,35 +46,54 @@ def row(path: Path, ds: xr.Dataset | None = None) -> dict:
     out.update({col: _get(cfg, key) for col, key in PARAMETERS.items()})
     out["counterweight_mass_t"] = ds.attrs["counterweight_mass_t"]
     out.update(run_metrics(ds))
+    out["n_coordinates"] = ds.attrs["n_coordinates"]
     out["energy_drift_relative"] = ds.attrs["energy_drift_relative"]
     out["rhs_evaluations"] = ds.attrs["rhs_evaluations"]
+    out["integrator"] = ds.attrs.get("integrator", "")
     out["config_hash"] = ds.attrs["config_hash"]
     out["path"] = str(path)
     return out
 
 
-def find_runs(folder) -> list[Path]:
-    """Every run NetCDF below ``folder`` (catalog files and temporaries excluded), sorted."""
-    folder = Path(folder)
-    return sorted(p for p in folder.rglob("*.nc") if p.name != "catalog.nc" and not p.name.startswith("."))
+def is_run(path: Path) -> bool:
+    """True for a sepipe run file (it carries its config); False for catalogs and other NetCDF files."""
+    with xr.open_dataset(path, engine="netcdf4") as ds:
+        return "config_yaml" in ds.attrs and "time" in ds.dims
+
+
+def find_runs(folder, exclude=()) -> list[Path]:
+    """Every sepipe run NetCDF below ``folder``, sorted; hidden temporaries, ``exclude`` and non-runs skipped.
+
+    Raises ValueError naming a file that netCDF4 cannot open.
+    """
+    skip = {Path(p).resolve() for p in exclude}
+    runs = []
+    for p in sorted(Path(folder).rglob("*.nc")):
+        if p.name.startswith(".") or p.resolve() in skip:
+            continue
+        try:
+            if is_run(p):
+                runs.append(p)
+        except OSError as exc:
+            raise ValueError(f"{p}: not a readable NetCDF file ({exc})") from exc
+    return runs
 
 
 def write(df: pd.DataFrame, output, title: str) -> None:
-    """Write a catalog as ``output`` (CSV) and the same name with ``.nc``, each atomically."""
+    """Write a catalog as ``output`` (CSV) and the same name with ``.nc``; both replaced only if both wrote."""
     output = Path(output)
-    output.parent.mkdir(parents=True, exist_ok=True)
-    tmp = output.with_name(f".{output.name}.tmp")
-    df.to_csv(tmp, index=False)
-    tmp.replace(output)
     ds = xr.Dataset.from_dataframe(df.rename_axis("run"))
     ds.attrs.update(provenance())
     ds.attrs["title"] = title
-    write_netcdf(ds, output.with_suffix(".nc"))
+    with atomic_output(output) as tmp_csv, atomic_output(output.with_suffix(".nc")) as tmp_nc:
+        df.to_csv(tmp_csv, index=False)
+        ds.to_netcdf(tmp_nc, engine="netcdf4")
 
 
 def collect(folder, output=None) -> pd.DataFrame:
     """Catalog of ``folder`` as a DataFrame; with ``output`` (``.csv``) also writes CSV and NetCDF beside it."""
-    runs = find_runs(folder)
+    exclude = [] if output is None else [Path(output).with_suffix(".nc")]
+    runs = find_runs(folder, exclude)
     if not runs:
         raise FileNotFoundError(f"no run NetCDF files under {folder}")
     df = pd.DataFrame([row(p) for p in runs])

@@ -7,14 +7,16 @@ from __future__ import annotations
 
 import argparse
 import itertools
-import os
 import sys
 from pathlib import Path
 
 import hydra
+from hydra._internal.utils import get_args_parser
 from hydra.core.hydra_config import HydraConfig
 from hydra.core.override_parser.overrides_parser import OverridesParser
+from hydra.errors import HydraException
 from omegaconf import DictConfig
+from omegaconf.errors import OmegaConfBaseException
 
 from .config import compose, conf_dir, validate
 
@@ -45,12 +47,19 @@ def expand(overrides: list[str]) -> list[list[str]]:
     return [list(c) for c in itertools.product(*choices)]
 
 
+BAD_INPUT = (ValueError, HydraException, OmegaConfBaseException)
+
+
 def prevalidate(argv: list[str]) -> None:
-    """Compose and validate every run before any computation; raises on the first bad one."""
-    overrides = [a for a in argv if not a.startswith("-")]
-    combos = expand(overrides)
+    """Compose and validate every run before any computation; raises on the first bad one.
+
+    The command line is parsed by Hydra's own argument parser, so ``-cn``/``--config-name`` and the other
+    flags are understood as Hydra understands them.
+    """
+    args = get_args_parser().parse_args(argv)
+    combos = expand(list(args.overrides))
     for combo in combos:
-        cfg = compose(combo)
+        cfg = compose(combo, config_name=args.config_name or "config")
         if len(combos) > 1 and cfg.output is not None:
             raise ValueError("output: must be null in a sweep (each job writes run.nc in its own directory)")
 
@@ -72,7 +81,7 @@ def run() -> None:
                for a in argv):
         try:
             prevalidate(argv)
-        except Exception as exc:  # one clear line, exit 2, nothing written
+        except BAD_INPUT as exc:  # one clear line, exit 2, nothing written
             print(f"sepipe-run: error: {one_line(exc)}", file=sys.stderr)
             sys.exit(2)
     _task()
@@ -88,7 +97,7 @@ def collect(argv: list[str] | None = None) -> None:
     args = ap.parse_args(argv)
     try:
         df = _collect(args.folder, args.output or args.folder / "catalog.csv")
-    except FileNotFoundError as exc:
+    except (FileNotFoundError, ValueError, KeyError) as exc:
         print(f"sepipe-collect: error: {exc}", file=sys.stderr)
         sys.exit(2)
     print(f"{len(df)} runs -> {args.output or args.folder / 'catalog.csv'}")

@@ -137,18 +137,21 @@ register()
 def conf_dir() -> Path:
     """The ``conf/`` directory: $SEPIPE_CONF_DIR, else the repository's own (editable install)."""
     env = os.environ.get("SEPIPE_CONF_DIR")
-    return Path(env) if env else Path(__file__).resolve().parents[2] / "conf"
+    path = Path(env) if env else Path(__file__).resolve().parents[2] / "conf"
+    if not (path / "config.yaml").is_file():
+        raise FileNotFoundError(f"sepipe: no conf/config.yaml at {path}; install the repository editable "
+                                "(make setup) or set SEPIPE_CONF_DIR to its conf/ folder")
+    return path
 
 
-def compose(overrides: list[str] | None = None, validate_values: bool = True) -> DictConfig:
+def compose(overrides: list[str] | None = None, config_name: str = "config") -> DictConfig:
     """Compose ``conf/config.yaml`` with Hydra overrides, e.g. ``["constants=thesis", "station.mass_t=50"]``.
 
     Raises ValueError (naming the key) on out-of-range values; Hydra raises on unknown keys and types.
     """
     with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
-        cfg = _hydra_compose(config_name="config", overrides=list(overrides or []))
-    if validate_values:
-        validate(cfg)
+        cfg = _hydra_compose(config_name=config_name, overrides=list(overrides or []))
+    validate(cfg)
     return cfg
 
 
@@ -186,10 +189,16 @@ def validate(cfg: DictConfig) -> None:
     _check("sim.rtol", s.rtol, 1e-14, 1e-2)
     _check("sim.atol_m", s.atol_m, 0.0, 1e3, lo_open=True)
     _check("sim.initial_station_offset_km", s.initial_station_offset_km, -1000.0, 1000.0)
-    from .integrate import BACKENDS
+    from .integrate import BACKENDS, CYRK_NEEDS
 
     if s.backend not in BACKENDS:
         raise ValueError(f"sim.backend: must be one of {', '.join(BACKENDS)} (got {s.backend!r})")
+    if s.backend == "cyrk" and (Method(m.method) is not Method.assumed_modes or s.solver != "DOP853"):
+        raise ValueError(f"sim.backend: {CYRK_NEEDS} (got {Method(m.method).value}, {s.solver})")
+    steps = s.duration_h * 60.0 / s.output_step_min
+    if abs(steps - round(steps)) > 1e-9 * max(steps, 1.0):
+        raise ValueError(f"sim.output_step_min: must divide sim.duration_h * 60 = {s.duration_h * 60:g} min "
+                         f"(got {s.output_step_min:g})")
     if s.solver not in SOLVERS:
         raise ValueError(f"sim.solver: must be one of {', '.join(SOLVERS)} (got {s.solver!r})")
     # geometry: needs the derived GEO radius, so it is checked on the SI parameters

@@ -8,7 +8,7 @@ from __future__ import annotations
 import datetime as _dt
 import os
 import subprocess
-import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -58,13 +58,15 @@ def run_dataset(cfg: DictConfig, model, eq, mo, traj) -> xr.Dataset:
     energy = np.array([model.energy(q, v) for q, v in zip(traj.q.T, traj.qdot.T)])
     data = {
         "station_displacement": _var("time", station / KM, "km",
-                                     "station displacement from its reference position (u_1H)"),
+                                     "station displacement from its reference radius R + (1 + eps0) L01 "
+                                     "(thesis u_1H; = displacement from GEO when the reference is at R_G)"),
         "station_extension": _var("time", (p.eps0 * p.L01 + station) / KM, "km",
                                   "lower-ribbon extension at the station (u_1)"),
-        "station_above_geo": _var("time", (p.R + p.L01 * (1 + p.eps0) + station - p.R_G) / KM, "km",
+        "station_above_geo": _var("time", (p.station_radius + station - p.R_G) / KM, "km",
                                   "station radius minus R_G"),
         "upper_displacement": _var("time", upper / KM, "km",
-                                   "upper-ribbon displacement at the counterweight relative to the station (u_2)"),
+                                   "upper-ribbon displacement at the counterweight relative to the station, "
+                                   "u_2(L02) - eps0 L02"),
         "counterweight_displacement": _var("time", (station + upper) / KM, "km",
                                            "counterweight displacement from its reference position (U_c)"),
         "q": _var(("time", "coord"), traj.q.T / KM, "km", "generalized coordinates"),
@@ -96,7 +98,8 @@ def run_dataset(cfg: DictConfig, model, eq, mo, traj) -> xr.Dataset:
         "station_equilibrium_km": float(pr["station"] @ eq.q / KM),
         "energy_drift_J": drift,
         "kinetic_energy_max_J": ke_max,
-        "energy_drift_relative": drift / ke_max if ke_max > 0 else 0.0,
+        "energy_drift_relative": drift / ke_max if ke_max >= 1.0 else float("nan"),  # NaN: at rest
+        "integrator": traj.integrator,
         "counterweight_mass_t": p.m_c / 1e3,
         "station_mass_t": p.m_s / 1e3,
         "climber_mass_kg": p.m_e,
@@ -126,7 +129,7 @@ def provenance(cfg: DictConfig | None = None) -> dict:
     return {
         "Conventions": "CF-1.8",
         "title": f"sepipe: {title}",
-        "source": f"sepipe {__version__} (assumed modes / linear FEM, scipy solve_ivp)",
+        "source": f"sepipe {__version__} (assumed modes / linear FEM; scipy solve_ivp or CyRK DOP853)",
         "history": f"{now}: created by sepipe {__version__}",
         "references": REFERENCES,
         "sepipe_version": __version__,
@@ -137,16 +140,28 @@ def provenance(cfg: DictConfig | None = None) -> dict:
     }
 
 
-def write_netcdf(ds: xr.Dataset, path) -> Path:
-    """Write ``ds`` atomically: a temporary file in the target folder, then ``os.replace``."""
+@contextmanager
+def atomic_output(path):
+    """Yield a temporary path beside ``path``; on success give it the usual permissions and rename it.
+
+    A failure (or a kill) leaves at most a hidden ``.<name>.<pid>.tmp``, never a file that looks complete.
+    Nest two of these to replace two files only when both were written.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     try:
-        ds.to_netcdf(tmp, engine="netcdf4")
+        yield tmp
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def write_netcdf(ds: xr.Dataset, path) -> Path:
+    """Write ``ds`` atomically (:func:`atomic_output`) with the netCDF4 engine."""
+    with atomic_output(path) as tmp:
+        ds.to_netcdf(tmp, engine="netcdf4")
+    return Path(path)

@@ -76,9 +76,13 @@ def tension_geo(p: Params) -> float:
 
 
 def climber_force(p: Params, d_e: float | None = None) -> float:
-    """Outward force of a climber at altitude d_e, eq. (4.3) (N). Negative below GEO."""
-    d_e = p.d_e if d_e is None else d_e
-    return float(p.m_e * net_radial_acceleration(p, p.R + d_e))
+    """Outward force of a climber at altitude d_e, eq. (4.3) (N). Negative below GEO.
+
+    Without ``d_e`` the case's own climber is used at its reference radius ``p.climber_radius``: the
+    configured position is the unstretched coordinate of eq. 3.6, (1 + eps0) times shorter than the altitude.
+    """
+    r = p.climber_radius if d_e is None else p.R + d_e
+    return float(p.m_e * net_radial_acceleration(p, r))
 
 
 def counterweight_increment_ratio(p: Params, d_e, L: float | None = None):
@@ -107,5 +111,5 @@ def summary(p: Params) -> dict:
         "taper_ratio": taper_ratio(p),
         "tension_geo_kN": tension_geo(p) / 1e3,
         "density_kg_m3": p.gamma,
-        "station_reference_radius_km": (p.R + p.L01 * (1 + p.eps0)) / 1e3,
+        "station_reference_radius_km": p.station_radius / 1e3,
     }

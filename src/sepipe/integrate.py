@@ -5,8 +5,8 @@ from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
+import scipy
 import scipy.linalg as sla
-import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.integrate import solve_ivp
 
@@ -17,12 +17,13 @@ Load = Callable[[float, np.ndarray], np.ndarray]  # (t, q) -> generalized force 
 
 @dataclass(frozen=True)
 class Trajectory:
-    """Solution on the output grid: t (s), q and qdot (n, nt) in m and m/s, RHS evaluation count."""
+    """Solution on the output grid: t (s), q and qdot (n, nt) in m and m/s, RHS evaluations, what solved it."""
 
     t: np.ndarray
     q: np.ndarray
     qdot: np.ndarray
     nfev: int
+    integrator: str = ""
 
 
 def make_rhs(model: Model, loads: tuple[Load, ...] = ()):
@@ -67,6 +68,7 @@ def make_rhs(model: Model, loads: tuple[Load, ...] = ()):
 
 
 BACKENDS = ("auto", "scipy", "cyrk")
+CYRK_NEEDS = "cyrk needs model.method=assumed_modes and sim.solver=DOP853"
 
 
 def integrate(model: Model, q0, qdot0, duration_s: float, n_out: int, method: str = "DOP853",
@@ -88,14 +90,15 @@ def integrate(model: Model, q0, qdot0, duration_s: float, n_out: int, method: st
     atol = np.concatenate([np.full(n, atol_m), np.full(n, atol_m * 1e-2)])
     fast_ok = not model.sparse and not loads and method == "DOP853"
     if backend == "cyrk" and not fast_ok:
-        raise ValueError("sim.backend: cyrk needs model.method=assumed_modes, sim.solver=DOP853, no loads")
+        raise ValueError(f"sim.backend: {CYRK_NEEDS}, and no time-dependent loads")
     if backend == "cyrk" or (backend == "auto" and fast_ok):
         return _integrate_cyrk(model, y0, duration_s, t_eval, rtol, atol)
     sol = solve_ivp(make_rhs(model, loads), (0.0, duration_s), y0, method=method, t_eval=t_eval,
                     rtol=rtol, atol=atol)
     if sol.status != 0 or not np.all(np.isfinite(sol.y)) or sol.y.shape[1] != n_out:
         raise RuntimeError(f"integration failed ({method}, rtol={rtol:g}): {sol.message}")
-    return Trajectory(t=sol.t, q=sol.y[:n], qdot=sol.y[n:], nfev=int(sol.nfev))
+    return Trajectory(t=sol.t, q=sol.y[:n], qdot=sol.y[n:], nfev=int(sol.nfev),
+                      integrator=f"scipy {scipy.__version__} solve_ivp {method}, rtol {rtol:g}")
 
 
 def _compiled_args(model: Model):
@@ -119,5 +122,10 @@ def _integrate_cyrk(model: Model, y0, duration_s, t_eval, rtol, atol) -> Traject
                       args=_compiled_args(model), rtol=rtol, atol=atol, pass_dy_as_arg=True)
     if not res.success or res.y.shape != (2 * n, t_eval.size) or not np.all(np.isfinite(res.y)):
         raise RuntimeError(f"integration failed (cyrk DOP853, rtol={rtol:g}): {res.message}")
-    # DOP853: 12 stage evaluations per accepted step; rejected steps are not counted
-    return Trajectory(t=t_eval, q=res.y[:n], qdot=res.y[n:], nfev=int(12 * res.steps_taken))
+    # Estimate: DOP853 takes 12 stage evaluations per accepted step; rejected steps and the 3 extra stages of
+    # its dense output are not counted, so this is a lower bound (scipy's nfev counts all of them).
+    import CyRK
+    import numba
+
+    return Trajectory(t=t_eval, q=res.y[:n], qdot=res.y[n:], nfev=int(12 * res.steps_taken),
+                      integrator=f"CyRK {CyRK.__version__} DOP853 + numba {numba.__version__} RHS, rtol {rtol:g}")

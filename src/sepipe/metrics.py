@@ -91,11 +91,14 @@ def run_metrics(ds) -> dict:
     out = {}
     t = ds["time"].values
     for name, var in (("station", "station_displacement"), ("counterweight", "counterweight_displacement"),
-                      ("upper", "upper_displacement"), ("station_geo", "station_above_geo")):
+                      ("upper", "upper_displacement")):
         m = oscillation(t, ds[var].values)
         out.update({f"{name}_{k}_{'h' if 'period' in k else 'km'}": v for k, v in m.items()})
+    geo = ds["station_above_geo"].values  # the station signal shifted by a constant: extremes only
+    out.update({"station_geo_min_km": float(geo.min()), "station_geo_max_km": float(geo.max()),
+                "station_geo_mean_km": float(geo.mean())})
     out["first_mode_period_h"] = float(ds["period"].values[0])
     out["station_equilibrium_km"] = float(ds.attrs["station_equilibrium_km"])
-    out["station_amplitude_about_equilibrium_km"] = float(
+    out["station_max_deviation_from_equilibrium_km"] = float(
         np.abs(ds["station_displacement"].values - out["station_equilibrium_km"]).max())
     return out

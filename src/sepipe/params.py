@@ -67,6 +67,16 @@ class Params:
         """Stretched total length L = (L01 + L02)(1 + eps0) (m, eq. 2.14)."""
         return self.L0 * (1.0 + self.eps0)
 
+    @property
+    def station_radius(self) -> float:
+        """Reference radius of the station, R + (1 + eps0) L01 (m, eq. 3.8 at q = 0)."""
+        return self.R + (1.0 + self.eps0) * self.L01
+
+    @property
+    def climber_radius(self) -> float:
+        """Reference radius of the climber, R + (1 + eps0) d_e (m, eq. 3.6 at q = 0; d_e is unstretched)."""
+        return self.R + (1.0 + self.eps0) * self.d_e
+
     def with_(self, **changes) -> "Params":
         """Copy with some fields replaced."""
         return replace(self, **changes)

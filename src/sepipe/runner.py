@@ -43,7 +43,13 @@ def run_case(overrides: list[str], outdir, only: list[str] | None = None) -> lis
 
     outdir = Path(outdir)
     base = compose(overrides)
-    members = [(label, compose(overrides + extra)) for label, extra in sweep_members(base)
+    all_members = sweep_members(base)
+    if only is not None:
+        unknown = sorted(set(only) - {label for label, _ in all_members})
+        if unknown or not only:
+            raise ValueError(f"sweep.values: no member labelled {', '.join(unknown) or '(none requested)'}; "
+                             f"the case has {', '.join(label for label, _ in all_members)}")
+    members = [(label, compose(overrides + extra)) for label, extra in all_members
                if only is None or label in only]
     rows, paths = [], []
     for label, cfg in members:

@@ -20,6 +20,9 @@ class Equilibrium:
     iterations: int
 
 
+ROUNDOFF_RTOL = 1e-9  # |Q| / |g_el| accepted after a micrometre Newton step
+
+
 def force_scale(model: Model) -> float:
     """|g_el|: the size of the pre-tension terms that must cancel at equilibrium (N)."""
     return float(np.linalg.norm(model.g_el))
@@ -30,8 +33,9 @@ def solve_equilibrium(model: Model, q0=None, rtol: float = 1e-13, step_tol_m: fl
     """Newton iteration for Q(q) = 0 starting at ``q0`` (default q = 0).
 
     Converged when |Q| <= rtol * |g_el| (the scale of the cancelling tension terms), or when a Newton step
-    moves no coordinate by more than ``step_tol_m`` (m): with quadratic convergence the residual is then at
-    round-off, which for thousands of finite elements lies above rtol * |g_el|. Raises RuntimeError
+    moves no coordinate by more than ``step_tol_m`` (m) and leaves |Q| <= 1e-9 |g_el|: with quadratic
+    convergence the residual is then at round-off, which for thousands of finite elements lies above
+    rtol * |g_el| (FEM, 3000 elements: 1.6e-13). Raises RuntimeError
     otherwise: an unconverged equilibrium is never returned.
     """
     q = np.zeros(model.n) if q0 is None else np.array(q0, dtype=float)
@@ -47,6 +51,7 @@ def solve_equilibrium(model: Model, q0=None, rtol: float = 1e-13, step_tol_m: fl
         q = q + dq
         if np.max(np.abs(dq)) <= step_tol_m:
             res = float(np.linalg.norm(model.generalized_force(q)))
-            return Equilibrium(q=q, residual_at_zero=r_zero, residual=res, iterations=it + 1)
+            if res <= ROUNDOFF_RTOL * scale:
+                return Equilibrium(q=q, residual_at_zero=r_zero, residual=res, iterations=it + 1)
     raise RuntimeError(f"equilibrium: Newton did not converge in {max_iter} iterations "
                        f"(|Q| = {res:.3e} N, target {rtol * scale:.3e} N)")
