@@ -1,6 +1,7 @@
 """Equilibrium, time integration, energy conservation and failure handling.
 
-Runs use the thesis' settings (24 h, DOP853, rtol 1e-9, atol 1e-4 m, N = 5) unless stated; each takes
+Runs use the project's defaults (24 h as the thesis, N = 5 as the thesis, DOP853 with rtol 1e-9 and
+atol 1e-4 m where the thesis used MATLAB's ode45) unless stated; each takes
 0.1-0.3 s (assumed modes) or ~1 s (FEM, 40-50 elements).
 """
 from __future__ import annotations
