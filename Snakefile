@@ -113,7 +113,7 @@ rule compute_convergence:
         "conf/case/convergence_fem.yaml",
         convergence=f"{RUNS}/convergence/catalog.csv",
         convergence_fem=f"{RUNS}/convergence_fem/catalog.csv",
-        code=["src/sepipe/convergence.py", "src/sepipe/tables.py"],
+        code=["src/sepipe/convergence.py", "src/sepipe/tables.py", *CORE_CODE],  # FEM modes use the core
     output:
         csv="data/tables/{preset}/convergence.csv",
         md="data/tables/{preset}/convergence.md",

@@ -5,7 +5,11 @@ REPORT_CASES = [c for c in ["station_mass", "counterweight_mass", "climber_mass"
 REPORT_CONFIG = ["conf/config.yaml", "conf/constants/thesis.yaml", "conf/constants/consistent.yaml",
                  "conf/case/baseline.yaml", "conf/case/station_offset.yaml"]
 
-REPORT_CODE = ["src/sepipe/sensitivity.py", "src/sepipe/report.py"]  # editing them reruns the report
+# Library modules each rule calls, so editing them reruns it. CORE_CODE (Snakefile): the physics modules
+# (model, statics, params, ...) that the sensitivity runs and the printed-equations variant build on.
+REPORT_CODE = expand("src/sepipe/{module}.py", module=["report", "tables", "convergence", "published"])
+SENSITIVITY_CODE = CORE_CODE + expand("src/sepipe/{module}.py", module=["sensitivity", "tables", "published"])
+PRINTED_CODE = CORE_CODE + ["src/sepipe/printed.py"]
 
 REPORT_TARGETS.append("report/REPRODUCTION.md")
 # plot_figures' figures/{preset}/fig_4_XX.png, linked from the report
@@ -15,7 +19,7 @@ REPORT_FIGURES = [f for f in FIGURE_FILES if f.endswith(".png")]
 rule compute_sensitivity:
     input:
         REPORT_CONFIG,
-        REPORT_CODE,
+        SENSITIVITY_CODE,
     output:
         sensitivity="data/report/sensitivity.csv",
         attribution="data/report/attribution.csv",
@@ -32,7 +36,7 @@ rule compute_sensitivity:
 rule compute_printed_variant:
     input:
         REPORT_CONFIG,
-        "src/sepipe/printed.py",
+        PRINTED_CODE,
     output:
         "data/report/printed_variant.csv",
     log:

@@ -23,6 +23,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from sepipe import convergence as cv
 from sepipe import published, report, sensitivity
 
 RTOL, ATOL = 1e-6, 1e-5
@@ -74,11 +75,31 @@ def test_consistent_preset_has_no_oscillation_from_rest(reduced):
     assert np.isnan(row["station_period_h"])
 
 
+def test_day_break_keeps_the_24_h_geo_radius(reduced):
+    """Breaking the day in the consistent preset keeps R_G at its 24 h value, so R_G is no longer the synchronous
+    radius and the station's equilibrium moves; a sidereal day with R_G derived from it would move nothing."""
+    attr = reduced[0]["attr"].set_index(["direction", "change"])
+    none, day = attr.loc[("break one in consistent", "none")], attr.loc[("break one in consistent", "day")]
+    assert day["geo_radius_km"] == pytest.approx(none["geo_radius_km"], rel=1e-14)
+    assert day["synchronous_radius_km"] < day["geo_radius_km"] - 50.0  # sidereal: about 77 km lower
+    assert day["station_equilibrium_km"] > 1.0
+
+
+def test_missing_reference_or_column_raises():
+    with pytest.raises(KeyError, match="climber_1000kg"):  # its reference item is not among the items
+        sensitivity.sensitivity_table([("climber_1000kg_inertia", [])])
+    cat = pd.DataFrame({"preset": ["thesis"], "case": ["station_mass"], "station_mass_t": [50.0]})
+    assert report.pick(cat, "thesis", "station_mass", station_mass_t=100.0) is None  # no matching row
+    with pytest.raises(KeyError, match="climber_mass_kg"):
+        report.pick(cat, "thesis", "station_mass", climber_mass_kg=100.0)
+
+
 def test_thesis_tables_deviation_and_selection():
     """Deviation = 100 (ours / published - 1); rows are picked by preset, case and parameter."""
     cat = pd.DataFrame({"preset": ["thesis"], "case": ["station_mass"], "station_mass_t": [50.0],
                         "station_period_h": [4.53 * 1.1], "first_mode_period_h": [4.53], "station_amplitude_km": [2.2],
-                        "counterweight_amplitude_km": [1.0]})
+                        "counterweight_amplitude_km": [1.0], "counterweight_scale": [1.0],
+                        "counterweight_mass_t": [330.0], "climber_mass_kg": [0.0], "climber_position_km": [20000.0]})
     tab = report.thesis_tables(cat).set_index(["table", "quantity"])
     assert tab.loc[("4.1", "T_s dominant (h)"), "deviation_pct"] == pytest.approx(10.0)
     assert tab.loc[("4.1", "T_1 linear (h)"), "deviation_pct"] == pytest.approx(0.0)
@@ -86,13 +107,37 @@ def test_thesis_tables_deviation_and_selection():
     assert set(tab.reset_index()["table"]) == {"4.1", "4.2", "4.4"}  # no climber / counterweight rows given
 
 
-def test_converged_n():
-    n = np.arange(1, 8)
-    x = np.array([1.0, 1.1, 1.15, 1.1505, 1.1507, 1.1508, 1.1509])
-    assert report.converged_n(n, x) == 3  # steps from N = 3 on are below 0.1 %
-    assert report.converged_n(n, x, target=1.2) != report.converged_n(n, x, target=1.2)  # NaN: never within
-    assert report.converged_n(n, x, target=1.151) == 3
-    assert np.isnan(report.converged_n(n, np.full(7, np.nan)))
+def test_convergence_verdict_is_sepipe_convergence():
+    """The report's convergence verdict is sepipe.convergence.converged_n on sepipe.convergence's table.
+
+    T_1 over N = 1..7: changes 10, 4.5, 0.04, 0.02, 0.77, 0.01 %: a single change below 0.1 % first at N = 4,
+    every further change below 0.1 % only from N = 7; FEM (linear modes, 1000 el.) 1.16 h: within 0.1 % of it
+    from N = 6 (gap -0.086 %)."""
+    t1 = [1.0, 1.1, 1.1495, 1.15, 1.1502, 1.159, 1.15911]
+    rows = [{"preset": "thesis", "case": "convergence", "n_modes": n, "n_elements": 200, "first_mode_period_h": t,
+             "station_period_h": t, "station_amplitude_km": 3.0, "counterweight_amplitude_km": 4.0}
+            for n, t in zip(range(1, 8), t1)]
+    rows.append({**rows[0], "case": "convergence_fem", "n_modes": 5, "n_elements": 100, "first_mode_period_h": 1.159,
+                 "station_period_h": 1.159})
+    cat = pd.DataFrame(rows)
+    linear = pd.DataFrame({"preset": ["thesis"], "station_mass_t": [200.0], "method": ["fem"], "n": [1000],
+                           "first_mode_period_h": [1.16]})
+    conv = report.convergence_table(cat, linear)
+    verdict = report.convergence_verdict(conv).set_index("quantity")
+    table = cv.convergence_table(cat[cat["case"] == "convergence"], cat[cat["case"] == "convergence_fem"],
+                                 pd.DataFrame({"n_elements": [1000], "first_mode_period_h": [1.16]}))
+    expected = cv.converged_n(table).set_index("quantity")
+    for col in ("first_n", "sustained_n", "within_n", "gap_at_max_n_pct"):
+        np.testing.assert_array_equal(verdict[col], expected.loc[verdict.index, col])
+    v = verdict.loc["first_mode_period_h"]
+    assert (v["first_n"], v["sustained_n"], v["within_n"]) == (4, 7, 6)
+    assert v["target"] == 1.16 and v["target_is"] == "1000-element FEM (linear modes)"
+    assert v["gap_n5_pct"] == pytest.approx(100 * (t1[published.CONVERGED_N - 1] / 1.16 - 1))
+    text = report.convergence_markdown(conv, verdict.reset_index(), linear)
+    assert "first at N = 4 and stays below for every further N from N = 7" in text
+    assert "within 0.1 % only from N = 6" in text
+    assert np.isnan(cv.converged_n(table.assign(change_first_mode_period_h_pct=10.0))
+                    .set_index("quantity").loc["first_mode_period_h", "sustained_n"])  # never below: NaN
 
 
 def test_crossing_and_conclusion_verdicts():
@@ -113,4 +158,3 @@ def test_crossing_and_conclusion_verdicts():
     assert out["1"] == "reproduced" and out["2"] == "partly"  # no consistent-preset rows: thesis trend only
     assert out["3"] == "partly" and out["3b"] == "not reproduced"
     assert out["4"] == "reproduced"  # upper / lower = 0.01
-    assert published.CONVERGED_N == 5

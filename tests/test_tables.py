@@ -33,6 +33,13 @@ def test_deviation_pct_and_missing_published():
     assert np.isnan(out[2:]).all()
 
 
+def test_at_rest_masks_below_noise_km():
+    assert tables.at_rest([1e-7, tables.NOISE_KM, 3.0]).tolist() == [True, False, False]
+    assert math.isnan(tables.unless_at_rest(5.0, 1e-7)) and tables.unless_at_rest(5.0, 3.0) == 5.0
+    s = tables.unless_at_rest(pd.Series([5.0, 6.0], index=[3, 4]), [3.0, 1e-7])
+    assert s.index.tolist() == [3, 4] and s[3] == 5.0 and math.isnan(s[4])
+
+
 def test_table_4_1_sorted_published_and_rest_masked():
     df = catalog(station_mass_t=[500.0, 50.0, 200.0], station_period_h=[6.0, 0.2, 5.28],
                  station_amplitude_km=[4.0, 1e-7, 3.0], first_mode_period_h=[6.05, 5.47, 5.66])
@@ -66,6 +73,7 @@ def test_table_4_4_rows_in_thesis_order_with_counterweight_lookup():
     assert tuple(t.loc[2, ["T_s_thesis_h", "A_s_thesis_km", "A_c_thesis_km"]]) == (4.80, 90.0, 90.0)
     assert t["T_s_thesis_h"][4] == 4.87 and t["A_c_thesis_km"][5] == 88.0
     assert t["A_s_km"].tolist()[2:] == [90.0, 52.0, 47.0, 87.0]
+    assert t["first_mode_period_h"].tolist() == [5.5] * 6  # our first linear period beside T_s
 
 
 def test_design_table_matches_published_and_skips_absent_keys():
@@ -113,6 +121,7 @@ def test_relative_change_and_converged_n():
     s = cv.converged_n(table).set_index("quantity")
     assert s.loc["first_mode_period_h", "first_n"] == 3
     assert s.loc["first_mode_period_h", "sustained_n"] == 5
+    assert math.isnan(s.loc["first_mode_period_h", "within_n"])  # N = 6 is still 0.11 % below 5.61
     assert s.loc["first_mode_period_h", "gap_at_max_n_pct"] == pytest.approx(100 * (5.6039 / 5.61 - 1))
     assert math.isnan(s.loc["station_amplitude_km", "first_n"])
     assert cv.mode_lock_note(table) is None

@@ -12,46 +12,29 @@ import math
 import numpy as np
 import pandas as pd
 
-from .tables import NOISE_KM
+from .tables import NOISE_KM, at_rest
 
 QUANTITIES = ("first_mode_period_h", "station_period_h", "station_amplitude_km")
 TOL_PCT = 0.1  # "converged": the change from N-1 to N is below 0.1 %
 
 
 def fem_linear_modes(base_overrides: list[str], n_elements: list[int]) -> pd.DataFrame:
-    """First linear period (h) of the FEM model on each mesh, via :func:`sepipe.modes`.
-
-    Should Newton's equilibrium stall at round-off just above its 1e-13 relative target on a fine mesh (it did
-    at 3000 elements, thesis preset, before statics gained its step criterion: |Q| = 2.7e-8 N against a
-    target of 1.7e-8 N), it is retried with 1e-12; ``equilibrium_rtol`` records which one was used.
-    """
+    """First and second linear period (h) of the FEM model on each mesh, via :func:`sepipe.modes`."""
     from . import compose, modes
-    from .api import build_model
-    from .dataset import modes_dataset
-    from .modal import linear_modes
-    from .statics import solve_equilibrium
 
     rows = []
     for n in n_elements:
-        cfg = compose([*base_overrides, "model.method=fem", f"model.n_elements={int(n)}"])
-        rtol = 1e-13
-        try:
-            ds = modes(cfg)
-        except RuntimeError:  # equilibrium at round-off; see docstring
-            rtol = 1e-12
-            model = build_model(cfg)
-            eq = solve_equilibrium(model, rtol=rtol)
-            ds = modes_dataset(model, linear_modes(model, eq.q, cfg.model.n_linear_modes))
+        ds = modes(compose([*base_overrides, "model.method=fem", f"model.n_elements={int(n)}"]))
         rows.append({"n_elements": int(n), "first_mode_period_h": float(ds["period"].values[0]),
-                     "second_mode_period_h": float(ds["period"].values[1]), "equilibrium_rtol": rtol})
+                     "second_mode_period_h": float(ds["period"].values[1])})
     return pd.DataFrame(rows)
 
 
 def _mask_noise(df: pd.DataFrame) -> pd.DataFrame:
     """Station period and amplitudes of runs at rest (< NOISE_KM, exact equilibrium) are NaN."""
     df = df.copy()
-    at_rest = df["station_amplitude_km"] < NOISE_KM
-    df.loc[at_rest, ["station_period_h", "station_amplitude_km", "counterweight_amplitude_km"]] = np.nan
+    cols = ["station_period_h", "station_amplitude_km", "counterweight_amplitude_km"]
+    df.loc[at_rest(df["station_amplitude_km"]), cols] = np.nan
     return df
 
 
@@ -95,46 +78,67 @@ def convergence_table(am_runs: pd.DataFrame, fem_runs: pd.DataFrame, fem_modes: 
     return df
 
 
+def reference_row(df: pd.DataFrame, q: str) -> pd.Series | None:
+    """The row holding the finest FEM value of ``q`` (linear modes for the first period, else simulated FEM;
+    the row's ``source`` and ``resolution`` say which), None if there is none."""
+    for source in (("fem_linear_modes", "fem_simulated") if q == "first_mode_period_h" else ("fem_simulated",)):
+        sub = df[(df["source"] == source) & df[q].notna()]
+        if len(sub):
+            return sub.sort_values("resolution").iloc[-1]
+    return None
+
+
 def reference(df: pd.DataFrame) -> dict[str, float]:
-    """Finest FEM value of each quantity: linear modes for the first period, simulated FEM otherwise."""
-    out = {}
-    for q in QUANTITIES:
-        for source in (("fem_linear_modes", "fem_simulated") if q == "first_mode_period_h"
-                       else ("fem_simulated",)):
-            sub = df[(df["source"] == source) & df[q].notna()]
-            if len(sub):
-                out[q] = float(sub.sort_values("resolution")[q].iloc[-1])
-                break
-        else:
-            out[q] = math.nan
-    return out
+    """Finest FEM value of each quantity (:func:`reference_row`), NaN if there is none."""
+    rows = {q: reference_row(df, q) for q in QUANTITIES}
+    return {q: math.nan if r is None else float(r[q]) for q, r in rows.items()}
+
+
+def _sustained(ok: np.ndarray) -> int | None:
+    """Index of the first of the trailing run of True in ``ok`` (None if its last entry is False)."""
+    if not ok.size or not ok[-1]:
+        return None
+    k = ok.size - 1
+    while k > 0 and ok[k - 1]:
+        k -= 1
+    return k
 
 
 def converged_n(df: pd.DataFrame, tol_pct: float = TOL_PCT) -> pd.DataFrame:
-    """Per quantity: the smallest N whose change vs N-1 is below ``tol_pct`` (``first_n``), the smallest N
-    from which every later change stays below it (``sustained_n``; NaN if the last change is not), and the
-    gap to the finest FEM at both N and at the largest N."""
+    """Per quantity, with "change" the relative change of the value from N-1 to N (%):
+
+    * ``first_n``: the first N whose change is below ``tol_pct`` (a single small step);
+    * ``sustained_n``: the smallest N from which the change stays below ``tol_pct`` for every further N
+      (the change from N-1 to N and all later ones; NaN if the last change is not below);
+    * ``within_n``: the smallest N from which the gap to the finest FEM (:func:`reference`) stays below
+      ``tol_pct`` (NaN if the largest N is not within it);
+
+    and the gap to the finest FEM (%) at ``first_n``, ``sustained_n`` and the largest N (NaN for the station
+    period when :func:`mode_lock_note` finds that FEM's fit took the other mode). This is the one
+    definition of "converged in N" of the pipeline table and of the reproduction report.
+    """
     am = df[df["source"] == "assumed_modes_simulated"].sort_values("resolution")
     n = am["resolution"].to_numpy(dtype=float)
+    mode_lock = mode_lock_note(df) is not None
     rows = []
     for q in QUANTITIES:
         ch = am[f"change_{q}_pct"].to_numpy(dtype=float)
         ok = ch < tol_pct  # NaN compares False
         first = n[np.argmax(ok)] if ok.any() else math.nan
-        sustained = math.nan
-        if ok.size and ok[-1]:
-            k = ok.size - 1
-            while k > 0 and ok[k - 1]:
-                k -= 1
-            sustained = n[k]
+        k = _sustained(ok)
+        sustained = math.nan if k is None else n[k]
         gap = am[f"gap_{q}_pct"].to_numpy(dtype=float)
+        if q == "station_period_h" and mode_lock:  # FEM's fit took the other mode: no meaningful gap
+            gap = np.full_like(gap, math.nan)
+        k = _sustained(np.abs(gap) < tol_pct)
+        within = math.nan if k is None else n[k]
 
         def gap_at(m):
             return float(gap[n == m][0]) if not math.isnan(m) else math.nan
 
         rows.append({"quantity": q, "tol_pct": tol_pct, "first_n": first, "sustained_n": sustained,
-                     "gap_at_first_n_pct": gap_at(first), "gap_at_sustained_n_pct": gap_at(sustained),
-                     "max_n": n[-1] if n.size else math.nan,
+                     "within_n": within, "gap_at_first_n_pct": gap_at(first),
+                     "gap_at_sustained_n_pct": gap_at(sustained), "max_n": n[-1] if n.size else math.nan,
                      "gap_at_max_n_pct": float(gap[-1]) if n.size else math.nan})
     return pd.DataFrame(rows)
 
@@ -170,7 +174,9 @@ def summary_notes(summary: pd.DataFrame, table: pd.DataFrame | None = None) -> l
                     f"{r.gap_at_first_n_pct:+.3f} %)")
             text += ("; it stays below for every larger N only from N = "
                      f"{r.sustained_n:.0f}" if not math.isnan(r.sustained_n) else "; it does not stay below")
-        notes.append(text + f"; gap to FEM at N = {r.max_n:.0f}: {r.gap_at_max_n_pct:+.3f} %.")
+        text += f"; gap to FEM at N = {r.max_n:.0f}: {r.gap_at_max_n_pct:+.3f} %"
+        notes.append(text + (f", within {tol} of it from N = {r.within_n:.0f}." if not math.isnan(r.within_n)
+                             else "."))
     lock = mode_lock_note(table) if table is not None else None
     if lock:
         notes.append(lock)

@@ -22,7 +22,7 @@ from .design import (area, counterweight_increment_ratio, counterweight_mass, ta
                      tension_geo)
 from . import published as pub  # noqa: E402
 from .metrics import oscillation  # noqa: E402
-from .tables import NOISE_KM  # noqa: E402
+from .tables import NOISE_KM, at_rest  # noqa: E402
 
 KM = 1e3
 
@@ -42,7 +42,7 @@ def _title(fig, thesis: str, ours: str) -> None:
 def _ours(t, x, preset: str, period: bool = True) -> str:
     """'T_s = .. h, A_s = .. km' of a series, or 'at rest' below NOISE_KM."""
     m = oscillation(t, x)
-    if m["amplitude"] < NOISE_KM:
+    if at_rest(m["amplitude"]):
         return f"{preset} preset: at rest (A_s = {m['amplitude']:.1e} km < {NOISE_KM:g} km)"
     text = f"{preset} preset: A_s = {m['amplitude']:.3g} km"
     return text + (f", T_s = {m['period']:.3g} h" if period else "")

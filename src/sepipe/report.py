@@ -1,8 +1,11 @@
 """The reproduction report: thesis tables beside ours, verdicts and the markdown of ``report/REPRODUCTION.md``.
 
 Pure functions of DataFrames: ``cat`` is a run catalog (the per-case ``catalog.csv`` of
-:func:`sepipe.runner.run_case`), ``sens``, ``attr``, ``design`` and ``linear`` come from :mod:`sepipe.sensitivity`. Every
-number in the text is formatted from these frames; no number is typed by hand.
+:func:`sepipe.runner.run_case`), ``sens``, ``attr``, ``design`` and ``linear`` come from :mod:`sepipe.sensitivity`.
+Tables 4.1-4.4 are :mod:`sepipe.tables`' in long form and the convergence verdict is :mod:`sepipe.convergence`'s.
+Every result in the text is formatted from these frames and every published result from :mod:`sepipe.published`;
+the only numbers typed into the text are the thesis' inputs that name a preset or a case (R_G = 42164 km,
+m_c = 330 t, d_e = 20000 km, ...).
 
 Deviation convention: ``100 (ours / published - 1)`` %. Amplitude = half peak-to-peak (km); period = best-fit
 sinusoid of the window (``station_period_h``) and first linear mode (``first_mode_period_h``).
@@ -21,21 +24,24 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from . import convergence as cv
 from . import published as pub
-from .config import SimConfig
+from . import tables
+from .tables import NOISE_KM, at_rest, unless_at_rest
 
 PRESETS = ("thesis", "consistent")
-NOISE_KM = 1e-3  # motion below 1 m: the station sits at an exact equilibrium (round-off only)
-CONVERGED_PCT = 0.1  # "converged" = changes below 0.1 %
+CONVERGED_PCT = cv.TOL_PCT  # "converged" = changes below 0.1 %
 TANGENT_KM = 1.0  # a trajectory that passes its start by less than 1 km counts as tangent to it (thesis 4.4)
 REFERENCE_DIR = Path(__file__).resolve().parents[2] / "data" / "reference"
 
 
 # ----------------------------------------------------------------------------------------------- selection
 def pick(cat: pd.DataFrame, preset: str, case: str, **where) -> pd.Series | None:
-    """The one catalog row of ``preset``/``case`` whose columns equal ``where`` (floats to 1e-6), or None."""
-    if any(col not in cat for col in where):
-        return None
+    """The one catalog row of ``preset``/``case`` whose columns equal ``where`` (floats to 1e-6), or None if no
+    row matches. Raises KeyError for a column the catalog does not have."""
+    missing = [col for col in where if col not in cat]
+    if missing:
+        raise KeyError(f"pick: the catalog has no column {missing}")
     m = (cat["preset"] == preset) & (cat["case"] == case)
     for col, val in where.items():
         m &= np.isclose(cat[col].astype(float), float(val), rtol=1e-6, atol=1e-9)
@@ -43,118 +49,102 @@ def pick(cat: pd.DataFrame, preset: str, case: str, **where) -> pd.Series | None
     return None if rows.empty else rows.iloc[0]
 
 
-def _period(row, col="station_period_h") -> float:
-    """A period only when the station really oscillates."""
-    return float(row[col]) if row["station_amplitude_km"] >= NOISE_KM else float("nan")
-
-
 def _dev(ours, published) -> float:
     return 100.0 * (ours / published - 1.0) if published and np.isfinite(ours) else float("nan")
 
 
 # -------------------------------------------------------------------------------------------- thesis tables
+# sepipe.tables' Tables 4.1-4.4 in long form: table -> (quantity, published column, our column)
+_T_S = ("T_s dominant (h)", "T_s_thesis_h", "T_s_h")
+_T_1 = ("T_1 linear (h)", "T_s_thesis_h", "first_mode_period_h")
+_A_S = ("A_s (km)", "A_s_thesis_km", "A_s_km")
+LONG_FORM = {"4.1": [_T_S, _T_1], "4.2": [_A_S], "4.3": [_A_S],
+             "4.4": [_T_S, _T_1, _A_S, ("A_c (km)", "A_c_thesis_km", "A_c_km")]}
+
+
+def _row_label(table: str, r) -> str:
+    if table == "4.3":
+        return f"m_e = {r['m_e_kg']:g} kg"
+    if table == "4.4" and r["m_c_thesis_t"] != pub.NOMINAL_COUNTERWEIGHT_T:
+        return f"m_c = {r['m_c_thesis_t']:g} t (x{r['m_c_thesis_t'] / pub.NOMINAL_COUNTERWEIGHT_T:.3f})"
+    return f"m_s = {r['m_s_t']:g} t"
+
+
 def thesis_tables(cat: pd.DataFrame) -> pd.DataFrame:
-    """Tables 4.1-4.4 in long form: table, preset, row, quantity, published, ours, deviation_pct."""
+    """Tables 4.1-4.4 (:mod:`sepipe.tables`) in long form: table, preset, row, quantity, published, ours,
+    deviation_pct. Rows without a published value are left out; a table whose case has no runs is absent."""
     out = []
-
-    def add(table, preset, row_label, quantity, published, ours):
-        out.append({"table": table, "preset": preset, "row": row_label, "quantity": quantity,
-                    "published": published, "ours": ours, "deviation_pct": _dev(ours, published)})
-
     for preset in PRESETS:
-        for ms in pub.STATION_MASS_T:
-            r = pick(cat, preset, "station_mass", station_mass_t=ms)
-            if r is None:
-                continue
-            key = f"m_s = {ms:g} t"
-            for table in ("4.1", "4.4"):
-                add(table, preset, key, "T_s dominant (h)", pub.TABLE_4_1_PERIOD_H[ms], _period(r))
-                add(table, preset, key, "T_1 linear (h)", pub.TABLE_4_1_PERIOD_H[ms], r["first_mode_period_h"])
-            for table in ("4.2", "4.4"):
-                add(table, preset, key, "A_s (km)", pub.TABLE_4_2_AMPLITUDE_KM[ms], r["station_amplitude_km"])
-            add("4.4", preset, key, "A_c (km)", pub.TABLE_4_4_CW_AMPLITUDE_KM[ms], r["counterweight_amplitude_km"])
-        for me, a_s in pub.TABLE_4_3_AMPLITUDE_KM.items():
-            r = pick(cat, preset, "climber_mass", climber_mass_kg=me)
-            if r is not None:
-                add("4.3", preset, f"m_e = {me:g} kg", "A_s (km)", a_s, r["station_amplitude_km"])
-        for mc, (t_s, a_s, a_c) in pub.COUNTERWEIGHT_ROWS.items():
-            r = pick(cat, preset, "counterweight_mass", counterweight_scale=mc / pub.NOMINAL_COUNTERWEIGHT_T)
-            if r is None:
-                continue
-            key = f"m_c = {mc:g} t (x{mc / pub.NOMINAL_COUNTERWEIGHT_T:.3f})"
-            add("4.4", preset, key, "T_s dominant (h)", t_s, _period(r))
-            add("4.4", preset, key, "T_1 linear (h)", t_s, r["first_mode_period_h"])
-            add("4.4", preset, key, "A_s (km)", a_s, r["station_amplitude_km"])
-            add("4.4", preset, key, "A_c (km)", a_c, r["counterweight_amplitude_km"])
+        runs = {case: cat[(cat["preset"] == preset) & (cat["case"] == case)]
+                for case in ("station_mass", "counterweight_mass", "climber_mass")}
+        sm, cw, cl = runs["station_mass"], runs["counterweight_mass"], runs["climber_mass"]
+        built = {}
+        if len(sm):
+            built["4.1"], built["4.2"] = tables.table_4_1(sm), tables.table_4_2(sm)
+        if len(cl):
+            built["4.3"] = tables.table_4_3(cl)
+        if len(sm) or len(cw):
+            built["4.4"] = tables.table_4_4(sm, cw)
+        for table, df in built.items():
+            for _, r in df.iterrows():
+                for quantity, published, ours in LONG_FORM[table]:
+                    if np.isfinite(r[published]):
+                        out.append({"table": table, "preset": preset, "row": _row_label(table, r),
+                                    "quantity": quantity, "published": r[published], "ours": r[ours],
+                                    "deviation_pct": float(tables.deviation_pct(r[ours], r[published]))})
     return pd.DataFrame(out)
 
 
 # ------------------------------------------------------------------------------------------- convergence
-def convergence_table(cat: pd.DataFrame) -> pd.DataFrame:
-    """Assumed-modes runs over N and FEM runs over elements: periods, amplitude and their changes (%)."""
-    rows = []
+def convergence_table(cat: pd.DataFrame, linear: pd.DataFrame) -> pd.DataFrame:
+    """:func:`sepipe.convergence.convergence_table` of each preset (column ``preset``): the assumed-modes runs
+    over N (case ``convergence``), the FEM runs over elements (``convergence_fem``) and the FEM linear modes of
+    ``linear`` (m_s = 200 t, as in both cases)."""
+    parts = []
     for preset in PRESETS:
-        am = cat[(cat["preset"] == preset) & (cat["case"] == "convergence")].sort_values("n_modes")
-        prev = None
-        for _, r in am.iterrows():
-            d = {"preset": preset, "method": "assumed_modes", "n": int(r["n_modes"]),
-                 "first_mode_period_h": r["first_mode_period_h"], "station_period_h": _period(r),
-                 "station_amplitude_km": r["station_amplitude_km"]}
-            for q in ("first_mode_period_h", "station_period_h", "station_amplitude_km"):
-                noise = prev is None or min(d["station_amplitude_km"], prev["station_amplitude_km"]) < NOISE_KM
-                d[f"{q}_step_pct"] = float("nan") if noise and q != "first_mode_period_h" or prev is None \
-                    else abs(_dev(d[q], prev[q]))
-            rows.append(d)
-            prev = d
-        fem = cat[(cat["preset"] == preset) & (cat["case"] == "convergence_fem")].sort_values("n_elements")
-        for _, r in fem.iterrows():
-            rows.append({"preset": preset, "method": "fem", "n": int(r["n_elements"]),
-                         "first_mode_period_h": r["first_mode_period_h"], "station_period_h": _period(r),
-                         "station_amplitude_km": r["station_amplitude_km"]})
-    return pd.DataFrame(rows)
-
-
-def converged_n(n, x, pct=CONVERGED_PCT, target=None) -> float:
-    """Smallest N from which every later value stays within ``pct`` % of the next one (``target`` None) or of
-    ``target``. NaN if never, or if the series is empty / all NaN."""
-    n, x = np.asarray(n), np.asarray(x, float)
-    if x.size == 0 or not np.all(np.isfinite(x)):
-        return float("nan")
-    if target is None:
-        bad = np.abs(np.diff(x) / x[:-1]) * 100.0 >= pct  # step k -> k+1 too large
-        idx = np.nonzero(bad)[0]
-        return float(n[0] if idx.size == 0 else (n[idx[-1] + 1] if idx[-1] + 1 < n.size - 1 else float("nan")))
-    bad = np.abs(x / target - 1.0) * 100.0 >= pct
-    idx = np.nonzero(bad)[0]
-    if idx.size == 0:
-        return float(n[0])
-    return float(n[idx[-1] + 1]) if idx[-1] + 1 < n.size else float("nan")
-
-
-def convergence_verdict(conv: pd.DataFrame, linear: pd.DataFrame) -> pd.DataFrame:
-    """Per preset and quantity: N at which successive changes < 0.1 %, N within 0.1 % of the finest FEM
-    (periods) or of N_max (amplitude), and the N = 5 and N_max gaps (%)."""
-    rows = []
-    for preset in PRESETS:
-        am = conv[(conv["preset"] == preset) & (conv["method"] == "assumed_modes")].sort_values("n")
+        runs = cat[cat["preset"] == preset]
+        am, fem = runs[runs["case"] == "convergence"], runs[runs["case"] == "convergence_fem"]
         if am.empty:
             continue
         lin = linear[(linear["preset"] == preset) & (linear["method"] == "fem")
-                     & np.isclose(linear["station_mass_t"], 200.0)].sort_values("n")
-        fem_t = float(lin["first_mode_period_h"].iloc[-1]) if not lin.empty else float("nan")
-        fem_n = int(lin["n"].iloc[-1]) if not lin.empty else 0
-        for q in ("first_mode_period_h", "station_period_h", "station_amplitude_km"):
-            x = am[q].to_numpy(float)
-            if not np.any(np.isfinite(x)) or q == "station_amplitude_km" and np.nanmax(np.abs(x)) < NOISE_KM:
+                     & np.isclose(linear["station_mass_t"], 200.0)]
+        modes = pd.DataFrame({"n_elements": lin["n"].astype(int), "first_mode_period_h": lin["first_mode_period_h"]})
+        t = cv.convergence_table(am, fem, modes)
+        t.insert(0, "preset", preset)
+        t["resolution"] = t["resolution"].astype(int)
+        parts.append(t)
+    return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
+
+
+def _fem_name(row) -> str:
+    kind = "linear modes" if row["source"] == "fem_linear_modes" else "simulated"
+    return f"{int(row['resolution'])}-element FEM ({kind})"
+
+
+def convergence_verdict(conv: pd.DataFrame) -> pd.DataFrame:
+    """:func:`sepipe.convergence.converged_n` of each preset (first_n, sustained_n, within_n, gaps), the FEM
+    reference (``target``, ``target_is``), the gap at the thesis' N = 5 (%) and the mode-lock note. Quantities
+    without motion (the station at rest) are left out."""
+    rows = []
+    for preset in PRESETS:
+        t = conv[conv["preset"] == preset] if not conv.empty else conv
+        if t.empty:
+            continue
+        am = t[t["source"] == "assumed_modes_simulated"]
+        note = cv.mode_lock_note(t)
+        for _, r in cv.converged_n(t, CONVERGED_PCT).iterrows():
+            q = r["quantity"]
+            if np.isnan(r["first_n"]) and np.isnan(r["gap_at_max_n_pct"]):
                 continue  # no motion to converge
-            target = fem_t if q != "station_amplitude_km" and np.isfinite(fem_t) else x[-1]
-            n5 = am.loc[am["n"] == pub.CONVERGED_N, q]
-            rows.append({"preset": preset, "quantity": q, "n_step_below_0_1pct": converged_n(am["n"], x),
-                         "n_within_0_1pct_of_target": converged_n(am["n"], x, target=target),
-                         "target": target, "target_is": f"FEM {fem_n} el." if q != "station_amplitude_km"
-                         and np.isfinite(fem_t) else f"N = {int(am['n'].iloc[-1])}",
-                         "gap_n5_pct": _dev(float(n5.iloc[0]), target) if not n5.empty else float("nan"),
-                         "gap_nmax_pct": _dev(x[-1], target), "n_max": int(am["n"].iloc[-1])})
+            ref = cv.reference_row(t, q)
+            n5 = am.loc[am["resolution"] == pub.CONVERGED_N, f"gap_{q}_pct"]
+            if q == "station_period_h" and note:  # FEM's fit took the other mode: no meaningful gap
+                n5 = n5.iloc[:0]
+            rows.append({"preset": preset, **r.to_dict(),
+                         "target": float(ref[q]) if ref is not None else float("nan"),
+                         "target_is": _fem_name(ref) if ref is not None else "no FEM",
+                         "gap_n5_pct": float(n5.iloc[0]) if len(n5) else float("nan"),
+                         "note": note if q == "station_period_h" and note else ""})
     return pd.DataFrame(rows)
 
 
@@ -206,8 +196,9 @@ def conclusions(cat: pd.DataFrame, sens: pd.DataFrame, design: pd.DataFrame, ver
     if res:
         th, co = res.get("thesis", (False, 0.0)), res.get("consistent", (False, 0.0))
         v = "reproduced" if th[0] and co[0] else ("partly" if th[0] else "not reproduced")
-        note = (" In the consistent preset the station does not move (A_s < 1 m): the m_s dependence exists only"
-                " because the printed constants shift the equilibrium." if co[1] < NOISE_KM else "")
+        note = (f" In the consistent preset the station does not move (A_s < {NOISE_KM * 1e3:g} m): the m_s "
+                "dependence exists only because the printed constants shift the equilibrium." if at_rest(co[1])
+                else "")
         add("2", "Amplitude increases with the station mass", v, "; ".join(ev) + "." + note)
     # 3) counterweight -/+ gives one-sided motion toward earth / space, tangent at GEO
     ev, good = [], []
@@ -236,7 +227,7 @@ def conclusions(cat: pd.DataFrame, sens: pd.DataFrame, design: pd.DataFrame, ver
     for preset in PRESETS:
         for ms in (50.0, 500.0):
             r = pick(cat, preset, "station_mass", station_mass_t=ms)
-            if r is not None and r["station_amplitude_km"] >= NOISE_KM:
+            if r is not None and not at_rest(r["station_amplitude_km"]):
                 ratios.append(r["upper_amplitude_km"] / r["station_amplitude_km"])
                 ev.append(f"{preset} m_s = {ms:g} t: station {r['station_amplitude_km']:.2f} km, upper ribbon "
                           f"(u_2) {r['upper_amplitude_km']:.2f} km, counterweight {r['counterweight_amplitude_km']:.2f} km")
@@ -276,9 +267,12 @@ def conclusions(cat: pd.DataFrame, sens: pd.DataFrame, design: pd.DataFrame, ver
         need = d[("consistent", "climber_increment_elastic_kg")]
         printed = d.get(("consistent", "eq_4_6_printed_ratio"), float("nan"))
         pcomp = d.get(("consistent", "climber_station_shift_printed_km"), float("nan"))
+        alt = d.get(("consistent", "climber_altitude_km"), float("nan"))
         add("6", "The counterweight increment of eq. 4.6 balances a climber", "partly",
-            f"At d_e = 20000 km the printed eq. 4.6 gives Delta m_c / m_e = {printed:.3f}, eq. 4.5 solved as in "
-            f"sepipe.design {ratio:.3f} (rigid-ribbon force balance). In the elastic model (consistent preset, "
+            f"For the climber at d_e = 20000 km, i.e. at the altitude (1 + eps0) d_e = {alt:.0f} km where the model "
+            "puts it (d_e is the unstretched material coordinate), the printed eq. 4.6 gives Delta m_c / m_e = "
+            f"{printed:.3f}, eq. 4.5 solved as in sepipe.design {ratio:.3f} (rigid-ribbon force balance). "
+            "In the elastic model (consistent preset, "
             f"1000 kg) the climber moves the station's equilibrium by {shift:+.2f} km; adding {printed * 1000:.0f} kg"
             f" leaves it at {pcomp:+.2f} km, adding {ratio * 1000:.0f} kg at {comp:+.2f} km; {need:.0f} kg "
             "restores it. The needed increment exists and is small, as the thesis says, but a rigid force balance "
@@ -287,7 +281,8 @@ def conclusions(cat: pd.DataFrame, sens: pd.DataFrame, design: pd.DataFrame, ver
     s = sens.set_index("label") if not sens.empty else None
     if s is not None and "offset_static_load" in s.index:
         r = s.loc["offset_static_load"]
-        add("4.7", "Started 40 km above GEO: crosses GEO, +42 / -50 km, amplitude 46 km",
+        add("4.7", f"Started {pub.OFFSET_START_KM:g} km above GEO: crosses GEO, +{pub.OFFSET_MAX_ABOVE_KM:g} / "
+            f"-{pub.OFFSET_MAX_BELOW_KM:g} km, amplitude {pub.OFFSET_AMPLITUDE_KM:g} km",
             "reproduced" if r["station_min_km"] < 0 < r["station_max_km"] else "not reproduced",
             f"thesis preset: {r['station_max_km']:+.1f} / {r['station_min_km']:+.1f} km, amplitude "
             f"{r['station_amplitude_km']:.1f} km ({_dev(r['station_amplitude_km'], pub.OFFSET_AMPLITUDE_KM):+.0f} %)")
@@ -295,12 +290,14 @@ def conclusions(cat: pd.DataFrame, sens: pd.DataFrame, design: pd.DataFrame, ver
         if not verdict.empty else verdict
     if not v.empty:
         v = v.iloc[0]
-        n = v["n_within_0_1pct_of_target"]
-        add("4.1", "The system converges by N = 5",
+        n5, tol = pub.CONVERGED_N, f"{CONVERGED_PCT:g} %"
+        add("4.1", f"The system converges by N = {n5}",
             "not reproduced" if not abs(v["gap_n5_pct"]) < CONVERGED_PCT else "reproduced",
-            f"first linear period at N = 5 is {_f(v['gap_n5_pct'], '{:+.2f}')} % from {v['target_is']}, at N = {v['n_max']}"
-            f" {v['gap_nmax_pct']:+.2f} %; within 0.1 % " + (f"from N = {n:g}" if np.isfinite(n) else
-                                                           f"at no N <= {v['n_max']}"))
+            f"first linear period at N = {n5} is {_f(v['gap_n5_pct'], '{:+.2f}')} % from the {v['target_is']}, at "
+            f"N = {v['max_n']:g} {v['gap_at_max_n_pct']:+.2f} %; within {tol} of it "
+            + (f"from N = {v['within_n']:g}" if np.isfinite(v["within_n"]) else f"at no N <= {v['max_n']:g}")
+            + f"; the change from N-1 to N is below {tol} first at N = {_f(v['first_n'], '{:g}')} and for every "
+            f"further N from N = {_f(v['sustained_n'], '{:g}')}")
     return out
 
 
@@ -313,10 +310,8 @@ def _f(x, fmt="{:.3f}") -> str:
 
 
 def md_table(headers, rows) -> str:
-    """A GitHub markdown table."""
-    lines = ["| " + " | ".join(headers) + " |", "|" + "---|" * len(headers)]
-    lines += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
-    return "\n".join(lines)
+    """A GitHub markdown table of preformatted cells, written by :func:`sepipe.tables.markdown` (unpadded)."""
+    return tables.markdown(pd.DataFrame(list(rows), columns=list(headers)), pad=False).rstrip("\n")
 
 
 def tables_markdown(tab: pd.DataFrame) -> str:
@@ -343,24 +338,33 @@ def tables_markdown(tab: pd.DataFrame) -> str:
     return "\n\n".join(out)
 
 
-# (figure, caption, case, selector, published numbers from the caption or its paragraph)
+# (figure, thesis caption, case, selector, published numbers from the caption or its paragraph): captions name
+# the case as the thesis does; the published numbers come from sepipe.published.
+_T, _A, _CW = pub.TABLE_4_1_PERIOD_H, pub.TABLE_4_2_AMPLITUDE_KM, pub.COUNTERWEIGHT_ROWS
+_MC = pub.NOMINAL_COUNTERWEIGHT_T
 FIGURES = [
-    (1, "Lower ribbon, m_s = 50 t", "station_mass", {"station_mass_t": 50.0}, "A ≈ 2.2 km"),
-    (2, "Upper ribbon, m_s = 50 t", "station_mass", {"station_mass_t": 50.0}, "A(u_2) ≈ 0.075 km"),
-    (3, "Station u_1, m_s = 50 t", "station_mass", {"station_mass_t": 50.0}, "T_s = 4.53 h, A_s = 2.2 km"),
-    (4, "Station u_1, m_s = 500 t", "station_mass", {"station_mass_t": 500.0}, "T_s = 5.33 h, A_s = 3.85 km"),
-    (5, "u_1H, m_s = 200 t, m_c = 330 t", "station_mass", {"station_mass_t": 200.0}, "A_s = 2.65 km, max at GEO"),
-    (6, "u_1H, m_c = 300 t (-10 %)", "counterweight_mass", {"counterweight_scale": 300 / 330}, "A_s ≈ 90 km, max at GEO"),
-    (7, "u_1H, m_c = 360 t (+10 %)", "counterweight_mass", {"counterweight_scale": 360 / 330}, "A_s ≈ 87 km, min at GEO"),
-    (8, "u_1H, m_c = 313.5 t (-5 %)", "counterweight_mass", {"counterweight_scale": 313.5 / 330},
-     "A_s ≈ 52 km, max at GEO"),
+    (1, "Lower ribbon, m_s = 50 t", "station_mass", {"station_mass_t": 50.0}, f"A ≈ {_A[50.0]:g} km"),
+    (2, "Upper ribbon, m_s = 50 t", "station_mass", {"station_mass_t": 50.0},
+     f"A(u_2) ≈ {pub.UPPER_AMPLITUDE_50T_KM:g} km"),
+    (3, "Station u_1, m_s = 50 t", "station_mass", {"station_mass_t": 50.0},
+     f"T_s = {_T[50.0]:.2f} h, A_s = {_A[50.0]:g} km"),
+    (4, "Station u_1, m_s = 500 t", "station_mass", {"station_mass_t": 500.0},
+     f"T_s = {_T[500.0]:.2f} h, A_s = {_A[500.0]:g} km"),
+    (5, f"u_1H, m_s = 200 t, m_c = {_MC:g} t", "station_mass", {"station_mass_t": 200.0},
+     f"A_s = {_A[200.0]:g} km, max at GEO"),
+    (6, "u_1H, m_c = 300 t (-10 %)", "counterweight_mass", {"counterweight_scale": 300 / _MC},
+     f"A_s ≈ {_CW[300.0][1]:g} km, max at GEO"),
+    (7, "u_1H, m_c = 360 t (+10 %)", "counterweight_mass", {"counterweight_scale": 360 / _MC},
+     f"A_s ≈ {_CW[360.0][1]:g} km, min at GEO"),
+    (8, "u_1H, m_c = 313.5 t (-5 %)", "counterweight_mass", {"counterweight_scale": 313.5 / _MC},
+     f"A_s ≈ {_CW[313.5][1]:g} km, max at GEO"),
     (9, "u_1H, m_c = 346.5 t (+5 %; caption misprinted 313.5 t)", "counterweight_mass",
-     {"counterweight_scale": 346.5 / 330}, "A_s ≈ 47 km, min at GEO"),
-    (10, "u_1H, m_e = 100 kg", "climber_mass", {"climber_mass_kg": 100.0}, "A_s = 2.65 km"),
-    (11, "u_1H, m_e = 500 kg", "climber_mass", {"climber_mass_kg": 500.0}, "A_s = 3.35 km"),
-    (12, "u_1H, m_e = 1000 kg", "climber_mass", {"climber_mass_kg": 1000.0}, "A_s = 4.15 km"),
+     {"counterweight_scale": 346.5 / _MC}, f"A_s ≈ {_CW[346.5][1]:g} km, min at GEO"),
+    *[(10 + k, f"u_1H, m_e = {me:g} kg", "climber_mass", {"climber_mass_kg": me}, f"A_s = {a_s:g} km")
+      for k, (me, a_s) in enumerate(sorted(pub.TABLE_4_3_AMPLITUDE_KM.items()))],
     (13, "eq. 4.6: Delta m_c / m_e vs d_e", "climber_position", {}, "analytic curve"),
-    (14, "Station started 40 km above GEO", "station_offset", {}, "+42 / -50 km, A_s = 46 km"),
+    (14, f"Station started {pub.OFFSET_START_KM:g} km above GEO", "station_offset", {},
+     f"+{pub.OFFSET_MAX_ABOVE_KM:g} / -{pub.OFFSET_MAX_BELOW_KM:g} km, A_s = {pub.OFFSET_AMPLITUDE_KM:g} km"),
 ]
 
 
@@ -368,14 +372,15 @@ def _figure_numbers(num, row, design) -> str:
     if num == 13:
         if design is None or not np.all(np.isfinite(design)):
             return "—"
-        return f"Delta m_c / m_e at d_e = 20000 km: {design[0]:.3f} (printed eq. 4.6), {design[1]:.3f} (eq. 4.5)"
+        return (f"Delta m_c / m_e for d_e = 20000 km (altitude {design[2]:.0f} km): {design[0]:.3f} (printed "
+                f"eq. 4.6), {design[1]:.3f} (eq. 4.5)")
     if row is None:
         return "—"
     if num == 2:
         return f"A(u_2) = {row['upper_amplitude_km']:.3g} km"
     if num == 1:
         return f"A = {row['station_amplitude_km']:.3g} km"
-    t = _period(row)
+    t = unless_at_rest(row["station_period_h"], row["station_amplitude_km"])
     return (f"T = {_f(t, '{:.2f}')} h (T_1 {row['first_mode_period_h']:.2f} h), A_s = {row['station_amplitude_km']:.3g} km,"
             f" {row['station_min_km']:+.3g} .. {row['station_max_km']:+.3g} km")
 
@@ -390,8 +395,8 @@ def figures_markdown(cat, design, figure_paths, own_figures) -> str:
         links = []
         for preset in PRESETS:
             row = pick(cat, preset, case, **where) if case != "climber_position" else None
-            ratio = (d.get((preset, "eq_4_6_printed_ratio"), np.nan), d.get((preset, "eq_4_6_ratio"), np.nan)) \
-                if num == 13 else None
+            ratio = tuple(d.get((preset, q), np.nan) for q in ("eq_4_6_printed_ratio", "eq_4_6_ratio",
+                                                               "climber_altitude_km")) if num == 13 else None
             cells.append(_figure_numbers(num, row, ratio))
             path = f"figures/{preset}/fig_4_{num:02d}.png"
             links.append(f"[{preset}](../{path})" if path in have else f"{preset}: not generated")
@@ -449,7 +454,7 @@ def cause_markdown(sens, attr, design) -> str:
     mc0 = _design(design, "thesis", "zero_offset_counterweight_t")
     motion_um = cons["station_amplitude_km"] * 1e9 if cons is not None else float("nan")
     n_coord = 2 * int(cons["n_modes"]) if cons is not None and "n_modes" in cons else 0
-    tol_um = SimConfig.atol_m * 1e6
+    tol_um = cons["atol_m"] * 1e6 if cons is not None else float("nan")  # the run's sim.atol_m
     p = [
         "**Consistent preset.** With R_G, g, L01, L02 and m_c derived, q = 0 is an exact static equilibrium: the "
         f"generalized force there is |Q(0)| = {_f(res_c, '{:.1e}')} N and the station, started from rest, moves "
@@ -476,6 +481,10 @@ def cause_markdown(sens, attr, design) -> str:
         f"({100 * (1 - abs(fixes[best]) / abs(eq0)):.1f} % removed); breaking one at a time in the consistent "
         f"preset, {names[worst]} produces the largest offset ({breaks[worst]:+.3f} km). "
         + ("Both directions single out the same value: " + names[best] + ". " if best == worst else
+           "Both directions single out the same mismatch, R_G against the rotation rate, of which the day and R_G "
+           "are the two sides: in the consistent preset a sidereal day with the 24 h R_G gives "
+           f"{breaks['day']:+.3f} km, the printed R_G with the 24 h day {breaks['geo_radius']:+.3f} km (R_G above "
+           "or below the synchronous radius). " if {best, worst} == {"day", "geo_radius"} else
            "The two directions disagree, so the effects interact. ")
         + "The taper (eqs. 2.5, 2.12) and eq. 2.13 are built around R_G, so a ribbon designed for one rotation "
         "rate spins at another; the station being tens of kilometres off the synchronous radius costs little "
@@ -494,7 +503,7 @@ SENS_TEXT = {
     "day_sidereal": "Sidereal day: A_s = {A:.3f} km ({dA:+.0f} %), equilibrium {eq:+.3f} km (baseline {eq0:+.3f}), "
                     "T = {T:.3f} h, T_1 = {T1:.3f} h ({dT1:+.2f} %). R_G = 42164 km is now the synchronous radius, "
                     "but the printed L01 puts the station {ref_sync:+.1f} km from it and eq. 2.13 for this design "
-                    "is {mc_sid:.2f} t, not 330 t: the offset {grows}.",
+                    "(it does not depend on Omega) is {mc_sid:.2f} t, not 330 t: the offset {grows}.",
     "geo_radius_derived": "R_G derived ({RG:.1f} km, consistent with Omega = 2 pi / 24 h): the offset goes from "
                           "{eq0:+.3f} to {eq:+.3f} km and A_s from {A0:.3f} to {A:.3f} km ({dA:+.0f} %), although "
                           "the station still starts {ref_sync:+.1f} km from the synchronous radius (printed L01). "
@@ -518,9 +527,11 @@ SENS_TEXT = {
     "rtol_1e-6": "rtol = 1e-6: A_s changes by {dA:+.1e} %, T by {dT:+.1e} %, the offset by {deq:+.1e} km.",
     "rtol_1e-12": "rtol = 1e-12: A_s changes by {dA:+.1e} %, T by {dT:+.1e} %: the default 1e-9 is converged.",
     "offset_static_load": "Section 4.7 start, 40 km above the reference in the static-load shape: {max:+.1f} / "
-                          "{min:+.1f} km, A_s = {A:.2f} km ({dpub:+.0f} % against the thesis' 46 km), T = {T:.3f} h.",
+                          "{min:+.1f} km, A_s = {A:.2f} km ({dpub:+.0f} % against the thesis' {A_pub:g} km), "
+                          "T = {T:.3f} h.",
     "offset_first_mode": "Same offset in the first-mode shape: {max:+.1f} / {min:+.1f} km, A_s = {A:.2f} km "
-                         "({dA:+.1f} % against the static-load shape, {dpub:+.0f} % against 46 km), T = {T:.3f} h.",
+                         "({dA:+.1f} % against the static-load shape, {dpub:+.0f} % against {A_pub:g} km), "
+                         "T = {T:.3f} h.",
     "all_consistent": "All consistent (derived R_G, g, L01, L02, m_c): |Q(0)| = {res:.1e} N and the station moves "
                       "{A_um:.2g} µm: from rest there is no oscillation; T_1 = {T1:.3f} h ({dT1:+.2f} %).",
 }
@@ -540,7 +551,7 @@ def sensitivity_markdown(sens, attr, design) -> str:
     s = sens.set_index("label")
     paras = []
     for label, r in s.iterrows():
-        b = s.loc[r["reference"]] if r["reference"] in s.index else r
+        b = s.loc[r["reference"]]  # sensitivity_table guarantees the reference row
         ctx = {"A": r["station_amplitude_km"], "A0": b["station_amplitude_km"], "dA": r["amplitude_change_pct"],
                "T": r["station_period_h"], "dT": r["period_change_pct"], "T1": r["first_mode_period_h"],
                "dT1": r["first_mode_change_pct"], "eq": r["station_equilibrium_km"],
@@ -548,8 +559,8 @@ def sensitivity_markdown(sens, attr, design) -> str:
                "ref_sync": r["station_reference_above_sync_km"], "mc": r["counterweight_mass_t"],
                "RG": r["geo_radius_km"], "L01": r["lower_length_km"], "res": r["residual_at_zero_N"],
                "A_um": r["station_amplitude_km"] * 1e9, "max": r["station_max_km"], "min": r["station_min_km"],
-               "dpub": _dev(r["station_amplitude_km"], pub.OFFSET_AMPLITUDE_KM),
-               "mc_sid": _attr(attr, "break one in consistent", "day", "counterweight_mass_t"),
+               "dpub": _dev(r["station_amplitude_km"], pub.OFFSET_AMPLITUDE_KM), "A_pub": pub.OFFSET_AMPLITUDE_KM,
+               "mc_sid": _design(design, "thesis", "counterweight_mass_t"),  # eq. 2.13, thesis design
                "mc0": _design(design, "thesis", "zero_offset_counterweight_t"),
                "grows": "grows" if abs(r["station_equilibrium_km"]) > abs(b["station_equilibrium_km"]) else "shrinks",
                "conv": "converged" if abs(r["first_mode_change_pct"]) < CONVERGED_PCT
@@ -560,16 +571,29 @@ def sensitivity_markdown(sens, attr, design) -> str:
     return table + "\n\n" + "\n".join(paras)
 
 
+SOURCE_NAMES = {"assumed_modes_simulated": "assumed modes", "fem_simulated": "FEM simulated",
+                "fem_linear_modes": "FEM linear modes"}
+
+
 def convergence_markdown(conv, verdict, linear) -> str:
-    """Verdict on 'converges by N = 5', the N-series and the FEM cross-check."""
+    """Verdict on 'converges by N = 5' (:func:`sepipe.convergence.converged_n`), the N-series and the FEM
+    cross-check."""
     out = []
+    tol = f"{CONVERGED_PCT:g} %"
+    n5 = pub.CONVERGED_N
     names = {"first_mode_period_h": "T_1 linear", "station_period_h": "T dominant", "station_amplitude_km": "A_s"}
-    rows = [[v["preset"], names[v["quantity"]], _f(v["n_step_below_0_1pct"], "{:g}"),
-             _f(v["n_within_0_1pct_of_target"], "{:g}"), f"{v['target_is']} ({_f(v['target'], '{:.4f}')})",
-             _f(v["gap_n5_pct"], "{:+.2f}"), _f(v["gap_nmax_pct"], "{:+.2f}")] for _, v in verdict.iterrows()]
-    out.append(md_table(["preset", "quantity", "N: steps < 0.1 % from here on", "N: within 0.1 % of target",
-                         "target", "N = 5 vs target %", "N_max vs target %"], rows))
-    t = verdict[(verdict["preset"] == "thesis") & (verdict["quantity"] == "first_mode_period_h")]
+    rows = [[v["preset"], names[v["quantity"]], _f(v["first_n"], "{:g}"), _f(v["sustained_n"], "{:g}"),
+             _f(v["within_n"], "{:g}"), f"{v['target_is']}: {_f(v['target'], '{:.4f}')}",
+             _f(v["gap_n5_pct"], "{:+.2f}"), _f(v["gap_at_max_n_pct"], "{:+.2f}")] for _, v in verdict.iterrows()]
+    out.append(md_table(["preset", "quantity", f"N: first change < {tol}", f"N: every further change < {tol}",
+                         f"N: within {tol} of FEM from here on", "FEM reference", f"N = {n5} vs FEM %",
+                         "N_max vs FEM %"], rows))
+    notes = [f"- {v['preset']}: {v['note']}" for _, v in verdict.iterrows() if v["note"]]
+    out.append(f"Change = relative change of the quantity from N-1 to N; the definitions are "
+               "`sepipe.convergence.converged_n`'s, as in the pipeline's `data/tables/{preset}/convergence.md`."
+               + ("\n\n" + "\n".join(notes) if notes else ""))
+    t = verdict[(verdict["preset"] == "thesis") & (verdict["quantity"] == "first_mode_period_h")] \
+        if not verdict.empty else verdict
     lin = linear[np.isclose(linear["station_mass_t"], 200.0) & (linear["preset"] == "thesis")]
     if len(t) and len(lin):
         v = t.iloc[0]
@@ -579,29 +603,32 @@ def convergence_markdown(conv, verdict, linear) -> str:
                          for _, r in am.iterrows())
         fem_gap = _dev(fem["first_mode_period_h"].iloc[0], fem["first_mode_period_h"].iloc[-1]) if len(fem) > 1 \
             else float("nan")
-        n = v["n_within_0_1pct_of_target"]
+        n = v["within_n"]
         out.append(
-            f"**Verdict.** Successive steps fall below 0.1 % from N = {_f(v['n_step_below_0_1pct'], '{:g}')} on, "
-            "but the steps are small because the series creeps, not because it has arrived: against the FEM "
-            f"({v['target_is']}, T_1 = {v['target']:.4f} h; {int(fem['n'].iloc[0])} elements differ from it by "
-            f"{_f(fem_gap, '{:+.1e}')} %) the assumed-modes first period is off by {gaps}. "
-            + (f"It is within 0.1 % only from N = {n:g}. " if np.isfinite(n) else
-               f"No N up to {v['n_max']} is within 0.1 %. ")
-            + "The thesis' 'converges by N = 5' holds only for a loose tolerance. The slow, algebraic convergence "
-            "has a structural cause: every basis function sin((i - 1/2) pi xi) has zero slope at xi = 1, so the "
-            "strain perturbation is forced to zero at the station end of the lower ribbon and at the counterweight,"
-            " where the point masses load the ribbon.")
+            f"**Verdict.** The change of T_1 from N-1 to N falls below {tol} first at N = {_f(v['first_n'], '{:g}')}"
+            f" and stays below for every further N from N = {_f(v['sustained_n'], '{:g}')}, but the steps are "
+            f"small because the series creeps, not because it has arrived: against the {v['target_is']}, "
+            f"T_1 = {v['target']:.4f} h ({int(fem['n'].iloc[0])} elements differ from it by "
+            f"{_f(fem_gap, '{:+.1e}')} %), the assumed-modes first period is off by {gaps}. "
+            + (f"It is within {tol} only from N = {n:g}. " if np.isfinite(n) else
+               f"No N up to {v['max_n']:g} of the simulated series is within {tol}. ")
+            + f"The thesis' 'converges by N = {n5}' holds only for a loose tolerance. The slow, algebraic "
+            "convergence has a structural cause: every basis function sin((i - 1/2) pi xi) has zero slope at "
+            "xi = 1, so the strain perturbation is forced to zero at the station end of the lower ribbon and at the"
+            " counterweight, where the point masses load the ribbon.")
     if not conv.empty:
         for preset in PRESETS:
             c = conv[conv["preset"] == preset]
             if c.empty:
                 continue
-            rows = [[r["method"], int(r["n"]), _f(r["first_mode_period_h"], "{:.4f}"), _f(r["station_period_h"],
-                     "{:.4f}"), _f(r["station_amplitude_km"], "{:.4g}"), _f(r.get("first_mode_period_h_step_pct"),
-                     "{:.3f}"), _f(r.get("station_amplitude_km_step_pct"), "{:.3f}")] for _, r in c.iterrows()]
+            rows = [[SOURCE_NAMES[r["source"]], int(r["resolution"]), _f(r["first_mode_period_h"], "{:.4f}"),
+                     _f(r["station_period_h"], "{:.4f}"), _f(r["station_amplitude_km"], "{:.4g}"),
+                     _f(r["change_first_mode_period_h_pct"], "{:.3f}"),
+                     _f(r["change_station_amplitude_km_pct"], "{:.3f}"),
+                     _f(r["gap_first_mode_period_h_pct"], "{:+.3f}")] for _, r in c.iterrows()]
             out.append(f"<details><summary>{preset} preset: runs over N and elements</summary>\n\n" + md_table(
-                ["method", "N / elements", "T_1 (h)", "T dominant (h)", "A_s (km)", "T_1 step %", "A_s step %"], rows)
-                + "\n\n</details>")
+                ["source", "N / elements", "T_1 (h)", "T dominant (h)", "A_s (km)", "T_1 change %",
+                 "A_s change %", "T_1 vs FEM %"], rows) + "\n\n</details>")
     return "\n\n".join(out)
 
 
@@ -693,8 +720,8 @@ def build_report(cat, sens, attr, design, linear, figure_paths=(), own_figures=(
                  forensic=None) -> str:
     """The whole ``REPRODUCTION.md`` as a string."""
     tab = thesis_tables(cat)
-    conv = convergence_table(cat)
-    verdict = convergence_verdict(conv, linear)
+    conv = convergence_table(cat, linear)
+    verdict = convergence_verdict(conv)
     concl = conclusions(cat, sens, design, verdict)
     meta = meta or {}
     head = (
@@ -757,20 +784,22 @@ def plot_station_mass(tab: pd.DataFrame, path) -> Path:
     return path
 
 
-def plot_convergence(conv: pd.DataFrame, linear: pd.DataFrame, path) -> Path:
-    """First linear period vs N (assumed modes) with the FEM reference, both presets."""
+def plot_convergence(conv: pd.DataFrame, path) -> Path:
+    """First linear period vs N (assumed modes) with the FEM reference, both presets (:func:`convergence_table`)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(5.5, 3.4), constrained_layout=True)
     for preset, style in (("thesis", "o-"), ("consistent", "^-")):
-        c = conv[(conv["preset"] == preset) & (conv["method"] == "assumed_modes")]
-        ax.plot(c["n"], c["first_mode_period_h"], style, ms=3, label=f"assumed modes, {preset}")
-        f = linear[(linear["preset"] == preset) & (linear["method"] == "fem") & np.isclose(linear["station_mass_t"], 200)]
-        if len(f):
-            r = f.sort_values("n").iloc[-1]
-            ax.axhline(r["first_mode_period_h"], ls="--", lw=0.8, label=f"FEM {int(r['n'])} el., {preset}")
+        t = conv[conv["preset"] == preset] if not conv.empty else conv
+        if t.empty:
+            continue
+        c = t[t["source"] == "assumed_modes_simulated"]
+        ax.plot(c["resolution"], c["first_mode_period_h"], style, ms=3, label=f"assumed modes, {preset}")
+        r = cv.reference_row(t, "first_mode_period_h")
+        if r is not None:
+            ax.axhline(r["first_mode_period_h"], ls="--", lw=0.8, label=f"{_fem_name(r)}, {preset}")
     ax.axvline(pub.CONVERGED_N, color="k", lw=0.5)
     ax.set_xlabel("N (modes per ribbon segment)")
     ax.set_ylabel("first linear period T_1 (h)")
@@ -795,7 +824,8 @@ REDUCED = {
 # Columns compared with the references, per frame: (key columns, value columns)
 COMPARED = {
     "tables": (["table", "preset", "row", "quantity"], ["ours", "deviation_pct"]),
-    "convergence": (["preset", "method", "n"], ["first_mode_period_h", "station_period_h", "station_amplitude_km"]),
+    "convergence": (["preset", "source", "resolution"], ["first_mode_period_h", "station_period_h",
+                                                          "station_amplitude_km"]),
     "sensitivity": (["label"], ["station_amplitude_km", "station_min_km", "station_max_km", "station_period_h",
                                 "first_mode_period_h", "station_equilibrium_km", "station_equilibrium_above_sync_km",
                                 "residual_at_zero_N", "counterweight_mass_t", "upper_amplitude_km",
@@ -827,7 +857,7 @@ def reduced_inputs(workdir) -> dict:
 
 def reduced_frames(inputs: dict) -> dict:
     """The frames that are compared with ``data/reference/report_<name>.csv``."""
-    return {"tables": thesis_tables(inputs["cat"]), "convergence": convergence_table(inputs["cat"]),
+    return {"tables": thesis_tables(inputs["cat"]), "convergence": convergence_table(inputs["cat"], inputs["linear"]),
             "sensitivity": inputs["sens"], "attribution": inputs["attr"], "design": inputs["design"],
             "linear": inputs["linear"]}
 

@@ -30,6 +30,7 @@ from .modal import linear_modes
 from .params import KM, TONNE, geo_radius
 from .params_config import to_params
 from .statics import solve_equilibrium
+from .tables import unless_at_rest
 
 BASELINE = ["constants=thesis", "case=baseline"]
 SIDEREAL_DAY_H = 23.9344696
@@ -57,18 +58,18 @@ ITEMS: list[tuple[str, list[str]]] = [
 # Row each item is compared with (default: the baseline)
 REFERENCE = {"climber_1000kg_inertia": "climber_1000kg", "offset_first_mode": "offset_static_load"}
 
-# Printed thesis value -> derived value: (label, override that makes it consistent, override that breaks it)
+# Printed thesis value -> derived value: (label, override that makes it consistent, override that breaks it).
+# "{R_G}" stands for the preset's own R_G (km): the consistent preset derives R_G from the day, so a sidereal
+# day alone would stay consistent; breaking the day keeps R_G at its 24 h value.
 INCONSISTENCIES = [
-    ("day", [f"constants.day_h={SIDEREAL_DAY_H}"], [f"constants.day_h={SIDEREAL_DAY_H}"]),
+    ("day", [f"constants.day_h={SIDEREAL_DAY_H}"],
+     [f"constants.day_h={SIDEREAL_DAY_H}", "constants.geo_radius_km={R_G}"]),
     ("geo_radius", ["constants.geo_radius_km=null"], ["constants.geo_radius_km=42164"]),
     ("lengths", ["ribbon.lower_length_km=null", "ribbon.upper_length_km=null"],
      ["ribbon.lower_length_km=34617", "ribbon.upper_length_km=62001"]),
     ("counterweight", ["counterweight.mass_t=null"], ["counterweight.mass_t=330"]),
     ("gravity", ["constants.gravity_m_s2=null"], ["constants.gravity_m_s2=9.81"]),
 ]
-# Equilibrium to round-off: the default 1e-13 * |g_el| is below the round-off floor of large FEM models.
-STATIC_RTOL = 1e-11
-NOISE_KM = 1e-3  # station motion below 1 m is round-off about an exact equilibrium, not an oscillation
 
 
 def merge(base: list[str], overrides: list[str]) -> list[str]:
@@ -93,8 +94,8 @@ def station_metrics(cfg, ds) -> dict:
             "station_crossing_period_h", "first_mode_period_h", "station_equilibrium_km",
             "counterweight_amplitude_km", "upper_amplitude_km"]
     out = {k: m[k] for k in keep}
-    if out["station_amplitude_km"] < NOISE_KM:  # no oscillation: a "period" of round-off noise means nothing
-        out["station_period_h"] = out["station_crossing_period_h"] = float("nan")
+    for k in ("station_period_h", "station_crossing_period_h"):  # no period of round-off noise at rest
+        out[k] = unless_at_rest(out[k], out["station_amplitude_km"])
     out.update({
         "station_equilibrium_above_sync_km": ref_radius + m["station_equilibrium_km"] - sync,
         "station_reference_above_sync_km": ref_radius - sync,
@@ -110,21 +111,27 @@ def station_metrics(cfg, ds) -> dict:
 def sensitivity_table(items=None, base=None, extra=()) -> pd.DataFrame:
     """Simulate every (label, overrides) of ``items`` (default :data:`ITEMS`) on ``base`` + ``extra``.
 
-    Returns one row per item: its station metrics, the row it is compared with (``reference``) and the
-    changes against it: ``amplitude_change_pct``, ``period_change_pct``, ``first_mode_change_pct`` (%) and
-    ``equilibrium_change_km``.
+    Returns one row per item: its station metrics, the integrator's ``atol_m``, the row it is compared with
+    (``reference``, :data:`REFERENCE`) and the changes against it: ``amplitude_change_pct``,
+    ``period_change_pct``, ``first_mode_change_pct`` (%) and ``equilibrium_change_km``. Raises KeyError when
+    an item's reference is not among ``items``.
     """
     items = ITEMS if items is None else items
     base = BASELINE if base is None else base
+    labels = [label for label, _ in items]
+    missing = sorted({REFERENCE.get(label, "baseline") for label in labels} - set(labels))
+    if missing:
+        raise KeyError(f"sensitivity_table: reference item(s) {missing} not among the items")
     rows = []
     for label, overrides in items:
         cfg = compose(merge(merge(base, list(extra)), overrides))
         row = {"label": label, "overrides": " ".join(overrides) or "(none)",
-               "reference": REFERENCE.get(label, "baseline"), "n_modes": int(cfg.model.n_modes)}
+               "reference": REFERENCE.get(label, "baseline"), "n_modes": int(cfg.model.n_modes),
+               "atol_m": float(cfg.sim.atol_m)}
         row.update(station_metrics(cfg, simulate(cfg)))
         rows.append(row)
     df = pd.DataFrame(rows).set_index("label", drop=False)
-    ref = df.loc[[r if r in df.index else df.index[0] for r in df["reference"]]]
+    ref = df.loc[df["reference"]]
     for col, name in (("station_amplitude_km", "amplitude_change_pct"), ("station_period_h", "period_change_pct"),
                       ("first_mode_period_h", "first_mode_change_pct")):
         df[name] = 100.0 * (df[col].values / ref[col].values - 1.0)
@@ -135,7 +142,7 @@ def sensitivity_table(items=None, base=None, extra=()) -> pd.DataFrame:
 def equilibrium(cfg, params=None) -> dict:
     """Static equilibrium of a case: station and counterweight offsets (km), residual |Q(0)| (N)."""
     model = build_model(cfg, params)
-    eq = solve_equilibrium(model, rtol=STATIC_RTOL)
+    eq = solve_equilibrium(model)
     return {"station_equilibrium_km": float(model.probes["station"] @ eq.q / KM),
             "counterweight_equilibrium_km": float(model.probes["counterweight"] @ eq.q / KM),
             "residual_at_zero_N": float(eq.residual_at_zero)}
@@ -152,8 +159,10 @@ def attribution_table(extra=()) -> pd.DataFrame:
     for direction, preset, k in (("fix one in thesis", "thesis", 1), ("break one in consistent", "consistent", 2)):
         cfg = compose(merge([f"constants={preset}", "case=baseline"], list(extra)))
         rows.append({"direction": direction, "change": "none", **_case_numbers(cfg)})
+        rg_km = repr(to_params(cfg).R_G / KM)
         for item in INCONSISTENCIES:
-            c = compose(merge([f"constants={preset}", "case=baseline", *extra], item[k]))
+            c = compose(merge([f"constants={preset}", "case=baseline", *extra],
+                              [o.replace("{R_G}", rg_km) for o in item[k]]))
             rows.append({"direction": direction, "change": item[0], **_case_numbers(c)})
     return pd.DataFrame(rows)
 
@@ -174,9 +183,9 @@ def zero_offset_counterweight_t(cfg) -> float:
 
 
 def first_period_h(cfg) -> float:
-    """First linear period about the static equilibrium (h), as :func:`sepipe.modes` (statics to round-off)."""
+    """First linear period about the static equilibrium (h), as :func:`sepipe.modes`."""
     model = build_model(cfg)
-    eq = solve_equilibrium(model, rtol=STATIC_RTOL)
+    eq = solve_equilibrium(model)
     return float(linear_modes(model, eq.q, 3).period[0] / 3600.0)
 
 
@@ -246,11 +255,14 @@ def design_checks(preset: str, n_elements: int = 500, n_modes: int = 20) -> list
          first_period_h(compose(no_station + ["model.method=fem", f"model.n_elements={n_elements}"])), "h",
          f"FEM {n_elements} elements"),
     ]
-    # eq. 4.6: the rigid-body counterweight increment for a 1000 kg climber at d_e = 20000 km
+    # eq. 4.6: the rigid-body counterweight increment for a 1000 kg climber at d_e = 20000 km. d_e
+    # (climber.position_km) is the unstretched material coordinate; the model puts the climber at radius
+    # R + (1 + eps0) d_e, so eq. 4.6 is evaluated at that altitude.
     climb = compose([f"constants={preset}", "case=baseline", "climber.mass_kg=1000", "climber.position_km=20000"])
     pc = to_params(climb)
-    ratio = float(counterweight_increment_ratio(pc, pc.d_e))
-    re, rL = pc.R + pc.d_e, pc.R + pc.L
+    alt = (1.0 + pc.eps0) * pc.d_e
+    ratio = float(counterweight_increment_ratio(pc, alt))
+    re, rL = pc.R + alt, pc.R + pc.L
     printed = (rL / re) * (pc.R_G**3 - re**3) / (rL**3 - pc.R_G**3)  # eq. (4.6) exactly as printed
     printed_comp = equilibrium(climb, pc.with_(m_c=pc.m_c + printed * pc.m_e))["station_equilibrium_km"]
     with_climber = equilibrium(climb)["station_equilibrium_km"]
@@ -258,7 +270,8 @@ def design_checks(preset: str, n_elements: int = 500, n_modes: int = 20) -> list
     no_climber = equilibrium(cfg)["station_equilibrium_km"]
     f = lambda dm: equilibrium(climb, pc.with_(m_c=pc.m_c + dm))["station_equilibrium_km"] - no_climber  # noqa
     rows += [
-        ("eq_4_6_ratio", float("nan"), ratio, "-", "Delta m_c / m_e at d_e = 20000 km, sepipe.design"),
+        ("climber_altitude_km", float("nan"), alt / KM, "km", "(1 + eps0) d_e: the climber's altitude in the model"),
+        ("eq_4_6_ratio", float("nan"), ratio, "-", "Delta m_c / m_e at that altitude, sepipe.design"),
         ("eq_4_6_printed_ratio", float("nan"), printed, "-", "the same, eq. 4.6 as printed"),
         ("climber_station_shift_printed_km", 0.0, printed_comp, "km", "m_c + printed eq. 4.6 increment"),
         ("station_equilibrium_no_climber_km", float("nan"), no_climber, "km", "station equilibrium offset"),

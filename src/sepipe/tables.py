@@ -16,6 +16,7 @@ from . import published as pub
 
 # Below this half peak-to-peak (km) a run is at rest up to round-off (the consistent preset starts in exact
 # equilibrium, ~1e-7 km); the fitted period of round-off noise means nothing and is reported as NaN.
+# The one definition of "at rest" for the tables, the convergence study, the figures and the report.
 NOISE_KM = 1e-3
 
 CAPTIONS = {
@@ -27,13 +28,14 @@ CAPTIONS = {
     "design": "Design numbers of chapter 2 (sections 2.2.1-2.2.4).",
 }
 _A = "A_s: half peak-to-peak of the station displacement u_1H over the run."
+_T = ("T_s_h: period of the best-fit sinusoid of u_1H over the run (sepipe.metrics.dominant_period);"
+      f" n/a where the station is at rest (A_s < {NOISE_KM:g} km).")
+_T1 = "first_mode_period_h: first linear mode about the static equilibrium."
 NOTES = {
-    "table_4_1": ["T_s_h: period of the best-fit sinusoid of u_1H over the run (sepipe.metrics.dominant_period);"
-                  f" n/a where the station is at rest (A_s < {NOISE_KM:g} km).",
-                  "first_mode_period_h: first linear mode about the static equilibrium."],
+    "table_4_1": [_T, _T1],
     "table_4_2": [_A],
     "table_4_3": [_A],
-    "table_4_4": [_A, "A_c: half peak-to-peak of the counterweight displacement U_c.",
+    "table_4_4": [_T, _T1, _A, "A_c: half peak-to-peak of the counterweight displacement U_c.",
                   "m_c_t: the counterweight simulated (thesis preset: 330 t printed x scale; consistent preset: "
                   "eq. 2.13 x scale)."],
     "design": ["counterweight_mass_t: the mass simulated; counterweight_mass_eq_2_13_t: eq. 2.13 for the "
@@ -51,9 +53,25 @@ def deviation_pct(ours, published):
     return np.where(np.isfinite(published) & (published != 0.0), out, np.nan)
 
 
+def at_rest(amplitude_km):
+    """True where the station's half peak-to-peak (km, scalar or array) is below :data:`NOISE_KM`."""
+    return np.asarray(amplitude_km, dtype=float) < NOISE_KM
+
+
+def unless_at_rest(value, amplitude_km):
+    """``value`` (a fitted period, an amplitude), NaN where the station is at rest (:func:`at_rest`).
+
+    A Series stays a Series; a scalar gives a float."""
+    rest = at_rest(amplitude_km)
+    if isinstance(value, pd.Series):
+        return value.mask(rest)
+    out = np.where(rest, np.nan, np.asarray(value, dtype=float))
+    return float(out) if out.ndim == 0 else out
+
+
 def station_period(df: pd.DataFrame) -> pd.Series:
     """``station_period_h`` (dominant sinusoid of u_1H), NaN where the station is at rest (< NOISE_KM)."""
-    return df["station_period_h"].where(df["station_amplitude_km"] >= NOISE_KM)
+    return unless_at_rest(df["station_period_h"], df["station_amplitude_km"])
 
 
 def _lookup(mapping: Mapping, keys, ndigits: int = 6) -> list[float]:
@@ -114,7 +132,8 @@ def table_4_4(station_mass: pd.DataFrame, counterweight_mass: pd.DataFrame) -> p
     """Summary: m_c, m_s, T_s, A_s, A_c (counterweight U_c), thesis beside ours, thesis row order.
 
     Station-mass rows first (nominal counterweight), then the counterweight rows (m_s = 200 t) by m_c.
-    ``m_c_t`` is the counterweight actually simulated (eq. 2.13 in the consistent preset, 330 t printed).
+    ``m_c_t`` is the counterweight actually simulated (eq. 2.13 in the consistent preset, 330 t printed);
+    ``first_mode_period_h`` is our first linear period beside the dominant one (``T_s_h``).
     """
     sm = station_mass.sort_values("station_mass_t")
     cw = counterweight_mass.sort_values("counterweight_scale")
@@ -124,6 +143,7 @@ def table_4_4(station_mass: pd.DataFrame, counterweight_mass: pd.DataFrame) -> p
         "m_s_t": sm["station_mass_t"].to_numpy(),
         "T_s_thesis_h": _lookup(pub.TABLE_4_1_PERIOD_H, sm["station_mass_t"]),
         "T_s_h": station_period(sm).to_numpy(),
+        "first_mode_period_h": sm["first_mode_period_h"].to_numpy(),
         "A_s_thesis_km": _lookup(pub.TABLE_4_2_AMPLITUDE_KM, sm["station_mass_t"]),
         "A_s_km": sm["station_amplitude_km"].to_numpy(),
         "A_c_thesis_km": _lookup(pub.TABLE_4_4_CW_AMPLITUDE_KM, sm["station_mass_t"]),
@@ -137,6 +157,7 @@ def table_4_4(station_mass: pd.DataFrame, counterweight_mass: pd.DataFrame) -> p
         "m_s_t": cw["station_mass_t"].to_numpy(),
         "T_s_thesis_h": [r[0] for r in rows],
         "T_s_h": station_period(cw).to_numpy(),
+        "first_mode_period_h": cw["first_mode_period_h"].to_numpy(),
         "A_s_thesis_km": [r[1] for r in rows],
         "A_s_km": cw["station_amplitude_km"].to_numpy(),
         "A_c_thesis_km": [r[2] for r in rows],
@@ -196,13 +217,14 @@ def _format(value, digits: int) -> str:
 
 
 def markdown(df: pd.DataFrame, caption: str = "", notes: list[str] | tuple[str, ...] = (),
-             digits: int = 4) -> str:
+             digits: int = 4, pad: bool = True) -> str:
     """GitHub pipe table of ``df`` (``digits`` significant digits, NaN as n/a; numbers right-aligned),
-    with an optional caption line above and note lines below."""
-    cols = [str(c) for c in df.columns]
+    with an optional caption line above and note lines below. ``pad``: columns padded to one width (off for
+    tables of long text cells, which would otherwise pad every row to the longest)."""
+    cols = [str(c).replace("|", "\\|") for c in df.columns]
     numeric = [pd.api.types.is_numeric_dtype(df[c]) for c in df.columns]
     cells = [[_format(v, digits) for v in row] for row in df.itertuples(index=False)]
-    width = [max([len(c)] + [len(r[i]) for r in cells] + [3]) for i, c in enumerate(cols)]
+    width = [max([len(c)] + [len(r[i]) for r in cells] + [3]) if pad else 3 for i, c in enumerate(cols)]
 
     def line(items):
         return "| " + " | ".join(s.rjust(w) if num else s.ljust(w)

@@ -21,9 +21,9 @@ design = pd.read_csv(sm.input.design)
 linear = pd.read_csv(sm.input.linear)
 forensic = pd.read_csv(sm.input.printed)
 tab = report.thesis_tables(cat)
-conv = report.convergence_table(cat)
+conv = report.convergence_table(cat, linear)
 own = [("Tables 4.1-4.2: published vs ours", report.plot_station_mass(tab, sm.output.fig_station_mass)),
-       ("Convergence of the first period", report.plot_convergence(conv, linear, sm.output.fig_convergence))]
+       ("Convergence of the first period", report.plot_convergence(conv, sm.output.fig_convergence))]
 text = report.build_report(cat, sens, attr, design, linear, figure_paths=list(sm.input.figures), own_figures=own,
                            meta={"version": sepipe.__version__, "commit": git_commit()}, forensic=forensic)
 Path(sm.output.tables).parent.mkdir(parents=True, exist_ok=True)
