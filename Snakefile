@@ -3,7 +3,8 @@
 # library functions. Config files are rule inputs, so editing a case reruns only what depends on it; so are
 # the library modules a rule calls (src/sepipe/*.py), so editing the physics reruns the simulations and
 # editing a table or figure module reruns only the tables or figures.
-# Outputs: data/runs/{preset}/{case}/ (NetCDF + catalog.csv), data/catalog.csv, data/tables/{preset}/,
+# Outputs: data/runs/{preset}/{case}/ (NetCDF + runs.csv), data/metrics/{preset}/{case}.csv (periods and
+# amplitudes per run), data/catalog.csv, data/tables/{preset}/,
 # figures/{preset}/ (fig_4_01..fig_4_14, convergence), figures/design/.
 import os
 import sys
@@ -35,6 +36,10 @@ RUNS = "data/runs/{preset}"
 # leaving them stale.
 DOWNSTREAM = {"tables", "plotting", "convergence", "published", "report", "sensitivity", "printed", "cli"}
 CORE_CODE = sorted(str(p) for p in Path("src/sepipe").glob("*.py") if p.stem not in DOWNSTREAM)
+# metric extraction is its own rule: editing it re-extracts without re-simulating
+METRICS_CODE = ["src/sepipe/metrics.py", "src/sepipe/catalog.py"]
+SIM_CODE = [f for f in CORE_CODE if f not in METRICS_CODE]
+METRICS = "data/metrics/{preset}"
 TABLE_CODE = expand("src/sepipe/{module}.py", module=["tables", "published", "design"])
 PLOT_CODE = expand("src/sepipe/{module}.py", module=["plotting", "published", "tables", "design"])
 # Products of this file, for included rules to depend on (e.g. the report's figures input)
@@ -48,7 +53,7 @@ wildcard_constraints:
     preset="|".join(PRESETS),
     case="|".join(CASES),
 
-localrules: all, collect_catalog, make_tables
+localrules: all, extract_metrics, collect_catalog, make_tables
 
 
 rule all:
@@ -66,9 +71,9 @@ rule simulate_case:
         CONF,
         CONSTANTS,
         "conf/case/{case}.yaml",
-        CORE_CODE,
+        SIM_CODE,
     output:
-        "data/runs/{preset}/{case}/catalog.csv",
+        "data/runs/{preset}/{case}/runs.csv",
     log:
         "logs/simulate_case/{preset}/{case}.log",
     params:
@@ -78,9 +83,22 @@ rule simulate_case:
         "workflow/scripts/simulate_case.py"
 
 
+rule extract_metrics:
+    input:
+        runs="data/runs/{preset}/{case}/runs.csv",
+        code=METRICS_CODE,
+    output:
+        csv="data/metrics/{preset}/{case}.csv",
+        nc="data/metrics/{preset}/{case}.nc",
+    log:
+        "logs/extract_metrics/{preset}/{case}.log",
+    script:
+        "workflow/scripts/extract_metrics.py"
+
+
 rule collect_catalog:
     input:
-        expand("data/runs/{preset}/{case}/catalog.csv", preset=PRESETS, case=CASES),
+        expand("data/metrics/{preset}/{case}.csv", preset=PRESETS, case=CASES),
     output:
         "data/catalog.csv",
         "data/catalog.nc",
@@ -94,9 +112,9 @@ rule make_tables:
     input:
         CONF,
         CONSTANTS,
-        station_mass=f"{RUNS}/station_mass/catalog.csv",
-        counterweight_mass=f"{RUNS}/counterweight_mass/catalog.csv",
-        climber_mass=f"{RUNS}/climber_mass/catalog.csv",
+        station_mass=f"{METRICS}/station_mass.csv",
+        counterweight_mass=f"{METRICS}/counterweight_mass.csv",
+        climber_mass=f"{METRICS}/climber_mass.csv",
         code=TABLE_CODE,
     output:
         **{f"{t}_{ext}": f"data/tables/{{preset}}/{t}.{ext}" for t in TABLES for ext in ("csv", "md")},
@@ -111,8 +129,8 @@ rule compute_convergence:
         CONF,
         CONSTANTS,
         "conf/case/convergence_fem.yaml",
-        convergence=f"{RUNS}/convergence/catalog.csv",
-        convergence_fem=f"{RUNS}/convergence_fem/catalog.csv",
+        convergence=f"{METRICS}/convergence.csv",
+        convergence_fem=f"{METRICS}/convergence_fem.csv",
         code=["src/sepipe/convergence.py", "src/sepipe/tables.py", *CORE_CODE],  # FEM modes use the core
     output:
         csv="data/tables/{preset}/convergence.csv",
@@ -145,7 +163,7 @@ rule plot_figures:
     input:
         config=[CONF, CONSTANTS],
         cases=expand("conf/case/{case}.yaml", case=FIGURE_CASES),
-        catalogs=expand("data/runs/{{preset}}/{case}/catalog.csv", case=FIGURE_CASES),
+        runs=expand("data/runs/{{preset}}/{case}/runs.csv", case=FIGURE_CASES),
         code=PLOT_CODE,
     output:
         expand("figures/{{preset}}/fig_{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),

@@ -49,7 +49,7 @@ rule make_report:
     input:
         config=REPORT_CONFIG,
         code=REPORT_CODE,
-        runs=expand("data/runs/{preset}/{case}/catalog.csv", preset=PRESETS, case=REPORT_CASES),
+        runs=expand("data/metrics/{preset}/{case}.csv", preset=PRESETS, case=REPORT_CASES),
         sensitivity="data/report/sensitivity.csv",
         attribution="data/report/attribution.csv",
         design="data/report/design_checks.csv",

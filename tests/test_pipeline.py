@@ -85,8 +85,8 @@ def dag(tmp_path_factory):
 def test_dag_runs_and_second_run_has_nothing_to_do(dag):
     _, first, second = dag
     counts = job_counts(first.stdout)
-    for rule in ("simulate_case", "collect_catalog", "make_tables", "compute_convergence", "plot_convergence",
-                 "plot_figures", "plot_design_figures"):
+    for rule in ("simulate_case", "extract_metrics", "collect_catalog", "make_tables", "compute_convergence",
+                 "plot_convergence", "plot_figures", "plot_design_figures"):
         assert counts.get(rule, 0) >= 1, f"{rule} did not run: {counts}"
     assert counts["simulate_case"] == 2 * 7  # both presets x the 7 cases of the tiny config
     assert second.returncode == 0, second.stdout[-3000:]
@@ -165,6 +165,24 @@ def test_editing_a_case_reruns_only_its_dependents(dag):
         assert rule not in counts, counts
     assert "case=climber_mass" in dry.stdout and "case=station_mass" not in dry.stdout
     assert "Nothing to be done" in snakemake(work, "-n").stdout  # restored: up to date again
+
+
+def test_editing_the_metrics_reextracts_without_resimulating(dag):
+    """sepipe/metrics.py is an input of extract_metrics only: an edit re-extracts every case's periods and
+    amplitudes and rebuilds what reads them, but reruns no simulation."""
+    work = dag[0]
+    code = work / "src" / "sepipe" / "metrics.py"
+    text, before = code.read_bytes(), code.stat()
+    try:
+        code.write_bytes(text + b"# edited by tests/test_pipeline.py\n")
+        dry = snakemake(work, "-n")
+    finally:
+        code.write_bytes(text)
+        os.utime(code, ns=(before.st_atime_ns, before.st_mtime_ns))
+    assert dry.returncode == 0, dry.stdout[-3000:]
+    counts = job_counts(dry.stdout)
+    assert counts.get("extract_metrics") == 2 * 7, counts
+    assert "simulate_case" not in counts, counts
 
 
 def test_slurm_profile_dry_run(dag):

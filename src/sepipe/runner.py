@@ -7,7 +7,7 @@ import pandas as pd
 from omegaconf import DictConfig
 
 from .config import compose
-from .dataset import write_netcdf
+from .dataset import atomic_output, write_netcdf
 
 
 def member_label(key: str, value) -> str:
@@ -31,14 +31,15 @@ def run_one(cfg: DictConfig, output) -> Path:
     return write_netcdf(simulate(cfg), output)
 
 
-def run_case(overrides: list[str], outdir, only: list[str] | None = None) -> list[Path]:
+def run_case(overrides: list[str], outdir, only: list[str] | None = None, catalog: bool = True) -> list[Path]:
     """Run every sweep member of the case chosen by ``overrides`` into ``outdir/<label>.nc``.
 
     All members are composed and validated before the first simulation, so a bad value fails before any
-    file is written. Then ``outdir/catalog.csv`` and ``catalog.nc`` list exactly these runs (a file left
-    over from an older sweep in the same folder is not cataloged).
+    file is written. Then ``outdir/runs.csv`` (label, path) lists exactly these runs, and with ``catalog``
+    ``outdir/catalog.csv`` and ``catalog.nc`` hold their metrics (the pipeline extracts those in a rule of
+    its own). A file left over from an older sweep in the same folder is in neither.
     """
-    from . import catalog
+    from . import catalog as catalog_mod
     from .api import simulate
 
     outdir = Path(outdir)
@@ -55,6 +56,10 @@ def run_case(overrides: list[str], outdir, only: list[str] | None = None) -> lis
     for label, cfg in members:
         ds = simulate(cfg)
         paths.append(write_netcdf(ds, outdir / f"{label}.nc"))
-        rows.append(catalog.row(paths[-1], ds))
-    catalog.write(pd.DataFrame(rows), outdir / "catalog.csv", f"sepipe run catalog of {outdir}")
+        if catalog:
+            rows.append(catalog_mod.row(paths[-1], ds))
+    if catalog:
+        catalog_mod.write(pd.DataFrame(rows), outdir / "catalog.csv", f"sepipe run catalog of {outdir}")
+    with atomic_output(outdir / "runs.csv") as tmp:
+        pd.DataFrame({"label": [m[0] for m in members], "path": [str(p) for p in paths]}).to_csv(tmp, index=False)
     return paths

@@ -1,7 +1,6 @@
 """Snakemake rule collect_catalog: one table of every run of the reproduction.
 
-Concatenates the per-case catalogs written by simulate_case (their metrics are current: the library
-modules are inputs of simulate_case) instead of re-reading every NetCDF.
+Concatenates the per-case metrics of extract_metrics instead of re-reading every NetCDF.
 """
 from pathlib import Path
 

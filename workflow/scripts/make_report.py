@@ -1,7 +1,6 @@
 """Snakemake rule make_report: report/REPRODUCTION.md, its figures and the tables behind it.
 
-Run metrics come from the per-case catalogs of simulate_case, which is rerun whenever sepipe.metrics (or any
-other module it uses) changes, so they are current.
+Run metrics come from the per-case tables of extract_metrics (rerun whenever sepipe.metrics changes).
 """
 import logging
 from pathlib import Path

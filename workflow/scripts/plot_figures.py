@@ -6,6 +6,7 @@ name simulate_case gave the file.
 import logging
 from pathlib import Path
 
+import pandas as pd
 import xarray as xr
 import yaml
 
@@ -16,7 +17,7 @@ from sepipe.runner import member_label
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)
 preset = sm.wildcards.preset
-runs = {Path(c).parent.name: Path(c).parent for c in sm.input.catalogs}
+runs = {Path(f).parent.name: pd.read_csv(f).set_index("label")["path"] for f in sm.input.runs}
 sweep_keys = {Path(f).stem: (yaml.safe_load(Path(f).read_text()).get("sweep") or {}).get("key")
               for f in sm.input.cases}
 params = to_params(compose([f"constants={preset}"]))
@@ -30,7 +31,7 @@ for fig_id in sm.params.figures:
     else:
         key = sweep_keys[spec.case]
         label = member_label(key, spec.value) if key and spec.value is not None else "run"
-        path = runs[spec.case] / f"{label}.nc"
+        path = runs[spec.case][label]  # KeyError if simulate_case did not write this member
         fig = spec.draw(xr.load_dataset(path, engine="netcdf4"), preset, spec.caption)
         source = str(path)
     written = plotting.save(fig, outdir / f"fig_{fig_id}")

@@ -1,4 +1,4 @@
-"""Snakemake rule simulate_case: every sweep member of one case under one preset, then its catalog."""
+"""Snakemake rule simulate_case: every sweep member of one case under one preset, and their list runs.csv."""
 import logging
 import math
 from pathlib import Path
@@ -16,5 +16,5 @@ if sm.params.get("values") is not None:  # a reduced sweep (tiny config): the me
     wanted = [float(v) for v in sm.params["values"]]
     only = [label for (label, _), v in zip(sweep_members(base), base.sweep["values"])
             if any(math.isclose(float(v), w, rel_tol=1e-9) for w in wanted)]
-paths = run_case(overrides, outdir, only=only)
+paths = run_case(overrides, outdir, only=only, catalog=False)  # metrics: rule extract_metrics
 logging.info("wrote %d runs to %s", len(paths), outdir)
