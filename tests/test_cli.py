@@ -72,7 +72,10 @@ def test_multirun_gives_one_directory_per_job_and_a_two_row_catalog(tmp_path):
     assert res.returncode == 0, res.stderr
     df = pd.read_csv(sweep / "catalog.csv")
     assert sorted(df["station_mass_t"]) == [50.0, 100.0]
-    assert xr.load_dataset(sweep / "catalog.nc", engine="netcdf4").sizes["run"] == 2
+    cat_nc = xr.load_dataset(sweep / "catalog.nc", engine="netcdf4")
+    assert cat_nc.sizes["run"] == 2
+    assert cat_nc["station_amplitude_km"].attrs["units"] == "km"
+    assert cat_nc["first_mode_period_h"].attrs["units"] == "h"
 
 
 def test_collect_on_empty_folder_fails_clearly(tmp_path):

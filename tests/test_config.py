@@ -64,3 +64,8 @@ def test_member_labels_are_stable_file_names():
 def test_conf_dir_is_the_repository_conf():
     assert (conf_dir() / "config.yaml").is_file()
     assert conf_dir() == Path(__file__).resolve().parents[1] / "conf"
+
+
+def test_a_geo_radius_below_the_surface_names_the_constant():
+    with pytest.raises(ValueError, match=r"^constants.geo_radius_km"):
+        sepipe.compose(["constants.geo_radius_km=5000"])

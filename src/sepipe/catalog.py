@@ -32,6 +32,9 @@ PARAMETERS = {  # column -> dotted config key
 }
 
 
+UNITS = {"_km": "km", "_h": "h", "_t": "t", "_kg": "kg", "_m": "m", "_pct": "%"}
+
+
 def _get(cfg: dict, dotted: str):
     for part in dotted.split("."):
         cfg = cfg.get(part) if isinstance(cfg, dict) else None
@@ -83,6 +86,11 @@ def write(df: pd.DataFrame, output, title: str) -> None:
     """Write a catalog as ``output`` (CSV) and the same name with ``.nc``; both replaced only if both wrote."""
     output = Path(output)
     ds = xr.Dataset.from_dataframe(df.rename_axis("run"))
+    for name in ds.data_vars:  # units from the column names' suffixes (thesis units)
+        unit = next((u for suffix, u in UNITS.items() if name.endswith(suffix)), None)
+        if unit:
+            ds[name].attrs["units"] = unit
+        ds[name].attrs["long_name"] = name.replace("_", " ")
     ds.attrs.update(provenance())
     ds.attrs["title"] = title
     with atomic_output(output) as tmp_csv, atomic_output(output.with_suffix(".nc")) as tmp_nc:

@@ -111,11 +111,18 @@ def run_dataset(cfg: DictConfig, model, eq, mo, traj) -> xr.Dataset:
 
 
 def git_commit() -> str:
-    """HEAD of the repository holding this package, or "unknown"."""
+    """HEAD of the repository holding this package (``-dirty`` if its code or configs have uncommitted
+    changes), or "unknown"."""
+    here = Path(__file__).resolve().parent
     try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=Path(__file__).resolve().parent,
-                             capture_output=True, text=True, timeout=5)
-        return out.stdout.strip() if out.returncode == 0 else "unknown"
+        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=5)
+        if out.returncode != 0:
+            return "unknown"
+        # only the code and configs count: the pipeline's own tracked outputs (report, figures) change by design
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", "src", "conf",
+                                "Snakefile", "rules", "workflow"], cwd=here.parents[1],
+                               capture_output=True, text=True, timeout=5).stdout.strip()
+        return out.stdout.strip() + ("-dirty" if dirty else "")
     except (OSError, subprocess.SubprocessError):
         return "unknown"
 

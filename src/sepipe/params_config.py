@@ -34,6 +34,9 @@ def geometry_checks(cfg: DictConfig) -> None:
         raise ValueError(f"ribbon.length_km: must exceed the GEO altitude {geo_alt_km:.1f} km "
                          f"(got {cfg.ribbon.length_km:g})")
     if b["L01"] <= 0:
+        if cfg.ribbon.lower_length_km is None:  # derived by eq. 2.15: the GEO radius is below the surface
+            raise ValueError(f"constants.geo_radius_km: GEO radius {b['R_G'] / KM:.1f} km must exceed "
+                             f"constants.earth_radius_km = {b['R'] / KM:g}")
         raise ValueError(f"ribbon.lower_length_km: must be > 0 (got {b['L01'] / KM:g})")
     if b["L02"] <= 0:
         raise ValueError(f"ribbon.upper_length_km: must be > 0 (got {b['L02'] / KM:g}); "
