@@ -34,7 +34,8 @@ RUNS = "data/runs/{preset}"
 # simulate_case depends on every module of the package but the downstream ones (tables, figures, report,
 # CLI), which are listed by the rules that use them: a new physics module reruns the runs rather than
 # leaving them stale.
-DOWNSTREAM = {"tables", "plotting", "convergence", "published", "report", "sensitivity", "printed", "cli"}
+DOWNSTREAM = {"tables", "plotting", "convergence", "published", "report", "sensitivity", "printed", "cli",
+              "climber_balance", "shooting"}
 CORE_CODE = sorted(str(p) for p in Path("src/sepipe").glob("*.py") if p.stem not in DOWNSTREAM)
 # metric extraction is its own rule: editing it re-extracts without re-simulating
 METRICS_CODE = ["src/sepipe/metrics.py", "src/sepipe/catalog.py"]

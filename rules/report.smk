@@ -45,6 +45,22 @@ rule compute_printed_variant:
         "../workflow/scripts/compute_printed_variant.py"
 
 
+rule compute_climber_balance:
+    input:
+        REPORT_CONFIG,
+        CORE_CODE,
+        "src/sepipe/climber_balance.py",
+    output:
+        csv="data/report/climber_balance.csv",
+        png="report/figures/climber_balance.png",
+    log:
+        "logs/compute_climber_balance.log",
+    params:
+        overrides=OVERRIDES,
+    script:
+        "../workflow/scripts/compute_climber_balance.py"
+
+
 rule make_report:
     input:
         config=REPORT_CONFIG,
@@ -55,6 +71,7 @@ rule make_report:
         design="data/report/design_checks.csv",
         linear="data/report/linear_periods.csv",
         printed="data/report/printed_variant.csv",
+        climber_balance="data/report/climber_balance.csv",
         figures=REPORT_FIGURES,
     output:
         report="report/REPRODUCTION.md",

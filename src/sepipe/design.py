@@ -85,17 +85,18 @@ def climber_force(p: Params, d_e: float | None = None) -> float:
     return float(p.m_e * net_radial_acceleration(p, r))
 
 
-def counterweight_increment_ratio(p: Params, d_e, L: float | None = None):
+def counterweight_increment_ratio(p: Params, d_e, L: float | None = None, printed: bool = False):
     """Delta m_c / m_e that balances a climber at altitude d_e, eq. (4.6) (-).
 
     Solves eq. (4.5) with Omega^2 = mu/R_G^3 as the thesis does:
     ((R+L)/(R+d_e))^2 [R_G^3 - (R+d_e)^3] / [(R+L)^3 - R_G^3]. Positive below GEO (more counterweight).
-    The square is what eq. (4.5) gives; the printed eq. (4.6) drops it (see docs/derivation.md).
+    The square is what eq. (4.5) gives; the printed eq. (4.6) drops it (``printed=True`` gives the printed
+    form; see docs/derivation.md).
     """
     L = p.L if L is None else float(L)
     re = p.R + np.asarray(d_e, dtype=float)
     rL = p.R + L
-    return (rL / re) ** 2 * (p.R_G**3 - re**3) / (rL**3 - p.R_G**3)
+    return (rL / re) ** (1 if printed else 2) * (p.R_G**3 - re**3) / (rL**3 - p.R_G**3)
 
 
 def summary(p: Params) -> dict:

@@ -716,8 +716,37 @@ def printed_markdown(forensic: pd.DataFrame) -> str:
     return text + md_table(["case", "quantity", "published"] + hyps, rows)
 
 
+def balance_markdown(bal: pd.DataFrame | None) -> str:
+    """Section on the climber balance (sepipe.climber_balance): elastic increment vs the rigid formulas."""
+    if bal is None or bal.empty:
+        return "_Not computed (rule `compute_climber_balance`)._"
+    lower, upper = bal[bal["on"] == "lower ribbon"], bal[bal["on"] == "upper ribbon"]
+    rel = 100 * (bal["ratio_eq_4_5"] / bal["ratio_elastic"] - 1)
+    peak = lower.loc[lower["ratio_elastic"].idxmax()]
+    picks = bal[bal["position_km"].isin([2000.0, 6000.0, 10000.0, 20000.0, 30000.0, 40000.0, 60000.0, 90000.0])]
+    rows = [[_f(r["position_km"], "{:.0f}"), _f(r["altitude_km"], "{:.0f}"), r["on"],
+             _f(r["station_shift_per_tonne_km"], "{:+.3f}"), _f(r["ratio_elastic"]), _f(r["ratio_eq_4_5"]),
+             _f(r["ratio_eq_4_6_printed"])] for _, r in picks.iterrows()]
+    text = (
+        "Thesis 4.6 sizes the counterweight increment that balances a climber by a rigid force balance (eq. 4.5, "
+        "printed as 4.6 without a square) and plots it (Fig. 4.13) for a climber below GEO; its future work asks for "
+        "the climber above GEO. `sepipe.climber_balance` asks the elastic model instead: which increment keeps the "
+        "station at its climber-free equilibrium? (Consistent preset, static solutions of the 500-element FEM, the "
+        "climber anywhere on the ribbon.) On the upper ribbon the rigid balance is close: it differs from the elastic answer by "
+        f"{rel[bal['on'] == 'upper ribbon'].abs().max():.1f} % at most. On the lower ribbon it is not: the ribbon is "
+        "anchored at the ground, which carries part of the climber's weight, so the station needs less. The rigid "
+        f"balance overestimates by up to {rel[bal['on'] == 'lower ribbon'].max():.0f} % (near the ground); the "
+        f"elastic increment peaks at {_f(peak['ratio_elastic'], '{:.2f}')} m_e for a climber at "
+        f"{peak['altitude_km']:.0f} km altitude. The printed eq. 4.6 is "
+        f"{'below' if (lower['ratio_eq_4_6_printed'] < lower['ratio_elastic']).all() else 'not always below'} the "
+        "elastic answer on the lower ribbon.\n\n")
+    return (text + md_table(["d_e (km, unstretched)", "altitude (km)", "on", "station shift (km per t of climber)",
+                              "Delta m_c / m_e elastic", "eq. 4.5 solved", "eq. 4.6 printed"], rows)
+            + "\n\n![climber balance](figures/climber_balance.png)")
+
+
 def build_report(cat, sens, attr, design, linear, figure_paths=(), own_figures=(), meta=None,
-                 forensic=None) -> str:
+                 forensic=None, balance=None) -> str:
     """The whole ``REPRODUCTION.md`` as a string."""
     tab = thesis_tables(cat)
     conv = convergence_table(cat, linear)
@@ -747,6 +776,7 @@ def build_report(cat, sens, attr, design, linear, figure_paths=(), own_figures=(
         "## Sensitivity of the thesis baseline (one change at a time)\n\n" + sensitivity_markdown(sens, attr, design),
         "## Convergence: 'the system converges by N = 5'\n\n" + convergence_markdown(conv, verdict, linear),
         "## Chapter-2 numbers\n\n" + design_markdown(design),
+        "## Beyond the thesis: balancing a climber anywhere on the ribbon\n\n" + balance_markdown(balance),
         "## Regenerating\n\n`.venv/bin/snakemake -j2 report/REPRODUCTION.md` reruns what changed. The CI check "
         "`tests/test_report.py` rebuilds these tables on a reduced grid and compares them with "
         "`data/reference/report_*.csv`; after an intended physics change: "

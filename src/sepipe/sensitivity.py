@@ -262,8 +262,7 @@ def design_checks(preset: str, n_elements: int = 500, n_modes: int = 20) -> list
     pc = to_params(climb)
     alt = (1.0 + pc.eps0) * pc.d_e
     ratio = float(counterweight_increment_ratio(pc, alt))
-    re, rL = pc.R + alt, pc.R + pc.L
-    printed = (rL / re) * (pc.R_G**3 - re**3) / (rL**3 - pc.R_G**3)  # eq. (4.6) exactly as printed
+    printed = float(counterweight_increment_ratio(pc, alt, printed=True))  # eq. (4.6) as printed
     printed_comp = equilibrium(climb, pc.with_(m_c=pc.m_c + printed * pc.m_e))["station_equilibrium_km"]
     with_climber = equilibrium(climb)["station_equilibrium_km"]
     compensated = equilibrium(climb, pc.with_(m_c=pc.m_c + ratio * pc.m_e))["station_equilibrium_km"]

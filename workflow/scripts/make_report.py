@@ -19,12 +19,13 @@ attr = pd.read_csv(sm.input.attribution)
 design = pd.read_csv(sm.input.design)
 linear = pd.read_csv(sm.input.linear)
 forensic = pd.read_csv(sm.input.printed)
+balance = pd.read_csv(sm.input.climber_balance)
 tab = report.thesis_tables(cat)
 conv = report.convergence_table(cat, linear)
 own = [("Tables 4.1-4.2: published vs ours", report.plot_station_mass(tab, sm.output.fig_station_mass)),
        ("Convergence of the first period", report.plot_convergence(conv, sm.output.fig_convergence))]
 text = report.build_report(cat, sens, attr, design, linear, figure_paths=list(sm.input.figures), own_figures=own,
-                           meta={"version": sepipe.__version__, "commit": git_commit()}, forensic=forensic)
+                           meta={"version": sepipe.__version__, "commit": git_commit()}, forensic=forensic, balance=balance)
 Path(sm.output.tables).parent.mkdir(parents=True, exist_ok=True)
 tab.to_csv(sm.output.tables, index=False)
 conv.to_csv(sm.output.convergence, index=False)
