@@ -53,7 +53,7 @@ def test_consistent_preset_q0_is_equilibrium(p_consistent, build_model, method, 
 
 
 def test_consistent_preset_stays_at_rest():
-    # From rest at q = 0 nothing should move: the integrator's own noise (atol 1e-4 m) gives 0.25 mm (AM)
+    # From rest at q = 0 nothing should move: the integrator's own noise (atol 1e-4 m) gives 0.30 mm (AM, N = 5)
     # and 0.06 mm (FEM) over 24 h. A 1 ppm force imbalance would move the station by ~km.
     for overrides in (["constants=consistent"], ["constants=consistent", "model.method=fem",
                                                   "model.n_elements=50"]):
