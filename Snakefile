@@ -17,6 +17,8 @@ CASES = config["cases"]
 OVERRIDES = list(config.get("overrides", []))
 SWEEP_VALUES = dict(config.get("sweep_values") or {})  # case -> sweep values to run (tiny config)
 FEM_MODES_ELEMENTS = list(config.get("fem_modes_elements", [500, 3000]))
+# presets with their own constants, for the design figures (thesis_printed shares the thesis' constants)
+DESIGN_PRESETS = [p for p in config.get("design_presets", PRESETS) if p in PRESETS]
 PY = sys.executable  # the interpreter for shell: rules, never a bare `python` from PATH
 # Every sepipe.compose() of the jobs reads this workflow's conf/, the files declared as inputs below
 # (envvars: also passes it on to cluster jobs).
@@ -180,7 +182,7 @@ rule plot_figures:
 rule plot_design_figures:
     input:
         CONF,
-        expand(CONSTANTS, preset=PRESETS),
+        expand(CONSTANTS, preset=DESIGN_PRESETS),
         PLOT_CODE,
     output:
         area_tension_png="figures/design/area_tension.png",
@@ -190,7 +192,7 @@ rule plot_design_figures:
     log:
         "logs/plot_design_figures.log",
     params:
-        presets=PRESETS,
+        presets=DESIGN_PRESETS,
     script:
         "workflow/scripts/plot_design_figures.py"
 

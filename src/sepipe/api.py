@@ -12,7 +12,7 @@ from omegaconf import DictConfig
 
 from . import assumed_modes, fem
 from . import design as _design
-from .config import Method, Shape, validate
+from .config import Method, Shape, UpperBasis, validate
 from .dataset import modes_dataset, run_dataset
 from .integrate import integrate
 from .modal import linear_modes
@@ -28,7 +28,8 @@ def build_model(cfg: DictConfig, params: Params | None = None) -> Model:
     m = cfg.model
     if Method(m.method) is Method.fem:
         return fem.build(p, m.n_elements, n_xi=m.n_xi)
-    return assumed_modes.build(p, m.n_modes, m.n_quad, n_xi=m.n_xi)
+    upper_first = 1 if UpperBasis(m.upper_basis) is UpperBasis.lowest else m.n_modes + 1
+    return assumed_modes.build(p, m.n_modes, m.n_quad, n_xi=m.n_xi, upper_first=upper_first)
 
 
 def design(cfg: DictConfig) -> dict:

@@ -3,6 +3,11 @@
 q = [a_1 .. a_N, b_1 .. b_N] (m);  u1 = eps0 s1 + sum a_i phi_i(s1/L01),  u2 = eps0 s2 + sum b_i phi_i(s2/L02),
 phi_i(xi) = sin((i - 1/2) pi xi), so phi_i(1) = (-1)^(i+1). The upper ribbon, the counterweight and a climber
 above the station ride on the station displacement u1(L01) (eqs. 3.9-3.10).
+
+``upper_first`` selects the upper ribbon's functions phi_j, j = upper_first .. upper_first + N - 1: 1 is the
+derivation (the N lowest shapes); N + 1 is section 3.3 read literally, whose upper block indexes
+phi_j(xi_2) with the global j = N+1..2N (docs/printed_equations.md: this reading reproduces the published
+periods). Both are valid Ritz bases of the same energies.
 """
 from __future__ import annotations
 
@@ -13,16 +18,24 @@ from .model import Model, gauss_points
 from .params import Params
 
 
-def basis(xi, n_modes: int):
-    """phi_i(xi), i = 1..N, as an array (len(xi), N) (-)."""
-    k = (np.arange(1, n_modes + 1) - 0.5) * np.pi
-    return np.sin(np.outer(np.atleast_1d(xi), k))
+def _wavenumbers(n_modes: int, first: int = 1):
+    return (np.arange(first, first + n_modes) - 0.5) * np.pi
 
 
-def basis_slope(xi, n_modes: int):
+def basis(xi, n_modes: int, first: int = 1):
+    """phi_i(xi), i = first .. first + N - 1, as an array (len(xi), N) (-)."""
+    return np.sin(np.outer(np.atleast_1d(xi), _wavenumbers(n_modes, first)))
+
+
+def basis_slope(xi, n_modes: int, first: int = 1):
     """d phi_i / d xi, shape (len(xi), N) (-)."""
-    k = (np.arange(1, n_modes + 1) - 0.5) * np.pi
+    k = _wavenumbers(n_modes, first)
     return np.cos(np.outer(np.atleast_1d(xi), k)) * k
+
+
+def end_values(n_modes: int, first: int = 1):
+    """phi_i(1) = (-1)^(i+1), exactly."""
+    return (-1.0) ** np.arange(first - 1, first - 1 + n_modes)
 
 
 def default_quadrature(n_modes: int) -> int:
@@ -34,14 +47,16 @@ def default_quadrature(n_modes: int) -> int:
     return 2 * n_modes + 16
 
 
-def build(p: Params, n_modes: int, n_quad: int | None = None, n_xi: int = 41) -> Model:
+def build(p: Params, n_modes: int, n_quad: int | None = None, n_xi: int = 41, upper_first: int = 1) -> Model:
     """Assemble the assumed-modes :class:`Model` with N modes per segment (2N coordinates)."""
     N = n_modes
-    nq = default_quadrature(N) if n_quad is None else n_quad
+    top = upper_first + N - 1  # highest function index on either segment
+    nq = default_quadrature(max(N, top)) if n_quad is None else n_quad
     panels = int(np.ceil(nq / 32))  # Gauss-Legendre panels of at most 32 points, nq points in all
     order = int(np.ceil(nq / panels))
     xg, wg = gauss_points(0.0, 1.0, panels, order)
-    end = (-1.0) ** np.arange(N)  # phi_i(1) = (-1)^(i+1), i = 1..N
+    end = end_values(N)  # phi_i(1) = (-1)^(i+1), i = 1..N
+    end2 = end_values(N, upper_first)
     zeros = np.zeros((xg.size, N))
     one = 1.0 + p.eps0
 
@@ -56,15 +71,15 @@ def build(p: Params, n_modes: int, n_quad: int | None = None, n_xi: int = 41) ->
     # lower ribbon (3.7), station (3.8), upper ribbon (3.9), counterweight (3.10)
     add(np.hstack([basis(xg, N), zeros]), design.linear_density(p, s1) * wg * p.L01, p.R + s1 * one)
     add(np.hstack([end, np.zeros(N)]), p.m_s, p.R + p.L01 * one)
-    add(np.hstack([np.tile(end, (xg.size, 1)), basis(xg, N)]),
+    add(np.hstack([np.tile(end, (xg.size, 1)), basis(xg, N, upper_first)]),
         design.linear_density(p, p.L01 + s2) * wg * p.L02, p.R + (p.L01 + s2) * one)
-    add(np.hstack([end, end]), p.m_c, p.R + p.L0 * one)
+    add(np.hstack([end, end2]), p.m_c, p.R + p.L0 * one)
     if p.m_e > 0.0:  # climber (3.6), on the lower or (future-work option) the upper ribbon
-        add(climber_row(p, N), p.m_e, p.R + p.d_e * one, p.climber_inertia)
+        add(climber_row(p, N, upper_first), p.m_e, p.R + p.d_e * one, p.climber_inertia)
 
     # elastic samples (3.27)-(3.29): du/ds = eps0 + sum a_i phi_i'(xi)/L01
     D = np.vstack([np.hstack([basis_slope(xg, N) / p.L01, zeros]),
-                   np.hstack([zeros, basis_slope(xg, N) / p.L02])])
+                   np.hstack([zeros, basis_slope(xg, N, upper_first) / p.L02])])
     c_el = np.concatenate([p.E * design.area(p, s1) * wg * p.L01,
                            p.E * design.area(p, p.L01 + s2) * wg * p.L02])
 
@@ -72,21 +87,20 @@ def build(p: Params, n_modes: int, n_quad: int | None = None, n_xi: int = 41) ->
     zx = np.zeros((n_xi, N))
     probes = {
         "station": np.hstack([end, np.zeros(N)]),
-        "upper": np.hstack([np.zeros(N), end]),
-        "counterweight": np.hstack([end, end]),
+        "upper": np.hstack([np.zeros(N), end2]),
+        "counterweight": np.hstack([end, end2]),
     }
     if p.m_e > 0.0:
-        probes["climber"] = climber_row(p, N)
-    fields = {"lower": np.hstack([basis(xi, N), zx]), "upper": np.hstack([zx, basis(xi, N)])}
-    names = [f"a{i}" for i in range(1, N + 1)] + [f"b{i}" for i in range(1, N + 1)]
+        probes["climber"] = climber_row(p, N, upper_first)
+    fields = {"lower": np.hstack([basis(xi, N), zx]), "upper": np.hstack([zx, basis(xi, N, upper_first)])}
+    names = [f"a{i}" for i in range(1, N + 1)] + [f"b{j}" for j in range(upper_first, upper_first + N)]
     return Model(params=p, method="assumed_modes", coord_names=names,
                  w=np.concatenate(w), r0=np.concatenate(r0), J=np.vstack(rows),
                  inertial=np.concatenate(inertial), c_el=c_el, D=D, probes=probes, fields=fields, xi=xi)
 
 
-def climber_row(p: Params, N: int) -> np.ndarray:
+def climber_row(p: Params, N: int, upper_first: int = 1) -> np.ndarray:
     """Row of J for the climber at material coordinate d_e: lower ribbon, or station + upper ribbon."""
-    end = (-1.0) ** np.arange(N)
     if p.d_e <= p.L01:
         return np.hstack([basis(p.d_e / p.L01, N)[0], np.zeros(N)])
-    return np.hstack([end, basis((p.d_e - p.L01) / p.L02, N)[0]])
+    return np.hstack([end_values(N), basis((p.d_e - p.L01) / p.L02, N, upper_first)[0]])

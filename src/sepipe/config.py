@@ -24,6 +24,11 @@ class Method(str, Enum):
     fem = "fem"
 
 
+class UpperBasis(str, Enum):
+    lowest = "lowest"  # phi_j, j = 1..N on the upper ribbon (the derivation)
+    printed_index = "printed_index"  # j = N+1..2N, section 3.3 read literally (reproduces the thesis)
+
+
 class Initial(str, Enum):
     rest = "rest"  # q = 0, qdot = 0 (thesis 4.1)
     equilibrium = "equilibrium"  # q = q*, the static solution
@@ -81,6 +86,7 @@ class ModelConfig:
     n_quad: Optional[int] = None  # Gauss points per segment; null: 2 N + 16
     n_xi: int = 41
     n_linear_modes: int = 6
+    upper_basis: UpperBasis = UpperBasis.lowest  # assumed modes only
 
 
 @dataclass
