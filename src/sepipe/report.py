@@ -712,7 +712,10 @@ def printed_markdown(forensic: pd.DataFrame) -> str:
         f"published periods: RMS deviation of T_s from Tables 4.1 and 4.4 {rms(lit, 'T_s dominant (h)'):.1f} % "
         f"against {rms(ref, 'T_s dominant (h)'):.1f} % for the corrected equations. The amplitudes of Table 4.2 "
         "then sit about 1 km high at every mass, a static offset that a 0.1 % change of the counterweight "
-        "removes (third column, fitted). Thesis preset, N = 5, 24 h from rest.\n\n")
+        "removes (third column, fitted). Thesis preset, N = 5, 24 h from rest. The same reading is a basis option "
+        "of the energy-derived model (`model.upper_basis=printed_index`, preset `thesis_printed`; both "
+        "implementations agree to 1e-12 on the period), and the pipeline writes all thesis tables for it to "
+        "`data/tables/thesis_printed/`.\n\n")
     return text + md_table(["case", "quantity", "published"] + hyps, rows)
 
 
