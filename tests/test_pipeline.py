@@ -140,22 +140,27 @@ def test_tables_match_committed_reference(dag, preset, name):
             assert ours[col].astype(str).tolist() == ref[col].astype(str).tolist(), col
 
 
+def dry_run_after_editing(work: Path, relpath: str) -> subprocess.CompletedProcess:
+    """``snakemake -n`` with a comment appended to ``relpath``; the file and its mtime are restored after.
+
+    Snakemake >= 9.18 compares checksums of small inputs, so a bare ``touch`` (same content) reruns nothing.
+    """
+    path = work / relpath
+    text, before = path.read_bytes(), path.stat()
+    try:
+        path.write_bytes(text + b"# edited by tests/test_pipeline.py\n")
+        return snakemake(work, "-n")
+    finally:
+        path.write_bytes(text)
+        os.utime(path, ns=(before.st_atime_ns, before.st_mtime_ns))
+
+
 def test_editing_a_case_reruns_only_its_dependents(dag):
     """An edit of conf/case/climber_mass.yaml reruns that case under each preset and what reads it: tables,
     figures, catalog (and the report), not the other cases, the convergence study or the design figures.
-
-    Snakemake >= 9.18 compares checksums of small inputs, so a bare ``touch`` (same content) reruns nothing;
-    the test changes the content, then restores it and its mtime.
     """
     work = dag[0]
-    case = work / "conf" / "case" / "climber_mass.yaml"
-    text, before = case.read_bytes(), case.stat()
-    try:
-        case.write_bytes(text + b"# edited by tests/test_pipeline.py\n")
-        dry = snakemake(work, "-n")
-    finally:
-        case.write_bytes(text)
-        os.utime(case, ns=(before.st_atime_ns, before.st_mtime_ns))
+    dry = dry_run_after_editing(work, "conf/case/climber_mass.yaml")
     assert dry.returncode == 0, dry.stdout[-3000:]
     counts = job_counts(dry.stdout)
     assert counts.get("simulate_case") == len(PRESETS), counts  # climber_mass under each preset only
@@ -170,15 +175,7 @@ def test_editing_a_case_reruns_only_its_dependents(dag):
 def test_editing_the_metrics_reextracts_without_resimulating(dag):
     """sepipe/metrics.py is an input of extract_metrics only: an edit re-extracts every case's periods and
     amplitudes and rebuilds what reads them, but reruns no simulation."""
-    work = dag[0]
-    code = work / "src" / "sepipe" / "metrics.py"
-    text, before = code.read_bytes(), code.stat()
-    try:
-        code.write_bytes(text + b"# edited by tests/test_pipeline.py\n")
-        dry = snakemake(work, "-n")
-    finally:
-        code.write_bytes(text)
-        os.utime(code, ns=(before.st_atime_ns, before.st_mtime_ns))
+    dry = dry_run_after_editing(dag[0], "src/sepipe/metrics.py")
     assert dry.returncode == 0, dry.stdout[-3000:]
     counts = job_counts(dry.stdout)
     assert counts.get("extract_metrics") == 2 * 7, counts
