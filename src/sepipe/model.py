@@ -69,14 +69,14 @@ class Model:
 
     def generalized_force(self, q):
         """Q(q) = -dV/dq (N per unit q), the one nonlinear function of the model."""
-        r = self.r0 + self.J @ q
+        r = self.radii(q)
         p = self.params
         f = self.w * (p.Omega**2 * r - p.mu / r**2)
         return self.J.T @ f - self.g_el - self.K @ q
 
     def stiffness(self, q):
         """Hessian of the potential, H(q) = K - J^T diag(w (Omega^2 + 2 mu / r^3)) J (N/m)."""
-        r = self.r0 + self.J @ q
+        r = self.radii(q)
         p = self.params
         return self.K - _gram(self.J, self.w * (p.Omega**2 + 2.0 * p.mu / r**3))
 

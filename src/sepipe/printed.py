@@ -43,6 +43,7 @@ from dataclasses import dataclass, field
 from typing import Iterable
 
 import numpy as np
+import pandas as pd
 from scipy.integrate import solve_ivp
 
 from .assumed_modes import default_quadrature
@@ -846,14 +847,12 @@ def report(hypotheses: list[Hypothesis] | None = None, search: bool = True) -> s
     return "\n".join(out)
 
 
-def forensic_table(base: Params | None = None) -> "pd.DataFrame":
+def forensic_table(base: Params | None = None) -> pd.DataFrame:
     """The report's table: the corrected equations vs the literal upper index, against the published rows.
 
     Long format, one row per (hypothesis, quantity, case): ``published`` and ``value`` in h or km. The
     literal-index row with the fitted counterweight offset (:func:`offset_fit`) is the third hypothesis.
     """
-    import pandas as pd
-
     from . import published
 
     base = thesis_params() if base is None else base

@@ -589,7 +589,7 @@ def convergence_markdown(conv, verdict, linear) -> str:
                          f"N: within {tol} of FEM from here on", "FEM reference", f"N = {n5} vs FEM %",
                          "N_max vs FEM %"], rows))
     notes = [f"- {v['preset']}: {v['note']}" for _, v in verdict.iterrows() if v["note"]]
-    out.append(f"Change = relative change of the quantity from N-1 to N; the definitions are "
+    out.append("Change = relative change of the quantity from N-1 to N; the definitions are "
                "`sepipe.convergence.converged_n`'s, as in the pipeline's `data/tables/{preset}/convergence.md`."
                + ("\n\n" + "\n".join(notes) if notes else ""))
     t = verdict[(verdict["preset"] == "thesis") & (verdict["quantity"] == "first_mode_period_h")] \
@@ -723,7 +723,7 @@ def balance_markdown(bal: pd.DataFrame | None) -> str:
     """Section on the climber balance (sepipe.climber_balance): elastic increment vs the rigid formulas."""
     if bal is None or bal.empty:
         return "_Not computed (rule `compute_climber_balance`)._"
-    lower, upper = bal[bal["on"] == "lower ribbon"], bal[bal["on"] == "upper ribbon"]
+    lower = bal[bal["on"] == "lower ribbon"]
     rel = 100 * (bal["ratio_eq_4_5"] / bal["ratio_elastic"] - 1)
     peak = lower.loc[lower["ratio_elastic"].idxmax()]
     picks = bal[bal["position_km"].isin([2000.0, 6000.0, 10000.0, 20000.0, 30000.0, 40000.0, 60000.0, 90000.0])]
