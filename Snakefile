@@ -33,18 +33,17 @@ FIGURE_CASES = ["baseline", "station_mass", "counterweight_mass", "climber_mass"
 CONF = "conf/config.yaml"
 CONSTANTS = "conf/constants/{preset}.yaml"
 RUNS = "data/runs/{preset}"
-# simulate_case depends on every module of the package but the downstream ones (tables, figures, report,
-# CLI), which are listed by the rules that use them: a new physics module reruns the runs rather than
-# leaving them stale.
-DOWNSTREAM = {"tables", "plotting", "convergence", "published", "report", "sensitivity", "printed", "cli",
-              "climber_balance", "shooting"}
-CORE_CODE = sorted(str(p) for p in Path("src/sepipe").glob("*.py") if p.stem not in DOWNSTREAM)
+# simulate_case depends on every module of the physics and pipeline packages (globbed, so a new module
+# cannot be left out); analysis and rendering modules are listed by the rules that use them.
+CORE_CODE = sorted(str(p) for d in ("physics", "pipeline") for p in Path("src/sepipe", d).glob("*.py")) + \
+    ["src/sepipe/__init__.py", "src/sepipe/_version.py"]
+SIM_CODE = CORE_CODE
 # metric extraction is its own rule: editing it re-extracts without re-simulating
-METRICS_CODE = ["src/sepipe/metrics.py", "src/sepipe/catalog.py"]
-SIM_CODE = [f for f in CORE_CODE if f not in METRICS_CODE]
+METRICS_CODE = ["src/sepipe/analysis/metrics.py", "src/sepipe/analysis/catalog.py"]
 METRICS = "data/metrics/{preset}"
-TABLE_CODE = expand("src/sepipe/{module}.py", module=["tables", "published", "design"])
-PLOT_CODE = expand("src/sepipe/{module}.py", module=["plotting", "published", "tables", "design"])
+TABLE_CODE = expand("src/sepipe/{module}.py", module=["analysis/tables", "analysis/published", "physics/design"])
+PLOT_CODE = expand("src/sepipe/{module}.py", module=["rendering/figures", "analysis/published", "analysis/tables",
+                                                     "physics/design"])
 # Products of this file, for included rules to depend on (e.g. the report's figures input)
 FIGURE_FILES = expand("figures/{preset}/fig_{fig}.{ext}", preset=PRESETS, fig=FIGURES, ext=["png", "pdf"])
 TABLE_FILES = expand("data/tables/{preset}/{table}.{ext}", preset=PRESETS, table=TABLES + ["convergence"],
@@ -134,7 +133,7 @@ rule compute_convergence:
         "conf/case/convergence_fem.yaml",
         convergence=f"{METRICS}/convergence.csv",
         convergence_fem=f"{METRICS}/convergence_fem.csv",
-        code=["src/sepipe/convergence.py", "src/sepipe/tables.py", *CORE_CODE],  # FEM modes use the core
+        code=["src/sepipe/analysis/convergence.py", "src/sepipe/analysis/tables.py", *CORE_CODE],  # FEM modes use the core
     output:
         csv="data/tables/{preset}/convergence.csv",
         md="data/tables/{preset}/convergence.md",

@@ -21,10 +21,10 @@ from pathlib import Path
 import numpy as np
 
 import sepipe
-from sepipe.api import build_model
-from sepipe.dataset import git_commit
-from sepipe.integrate import integrate
-from sepipe.modal import linear_modes
+from sepipe.physics.integrate import integrate
+from sepipe.physics.modal import linear_modes
+from sepipe.pipeline.api import build_model
+from sepipe.pipeline.provenance import git_commit
 
 ROOT = Path(__file__).resolve().parents[1]
 CASE = ["constants=consistent", "station.mass_t=200", "counterweight.scale=0.95"]
@@ -90,7 +90,7 @@ def bench_pipeline() -> dict:
         peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     # start-up cost of one job: the imports of a rule script in a fresh interpreter
     t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-c", "import sepipe.runner, sepipe.api, sepipe.catalog, xarray, scipy"],
+    subprocess.run([sys.executable, "-c", "import sepipe.pipeline.runner, sepipe.api, sepipe.catalog, xarray, scipy"],
                    check=True)
     start = time.perf_counter() - t0
     return {"wall_s": wall, "jobs": jobs, "process_start_s": start,

@@ -7,9 +7,10 @@ REPORT_CONFIG = ["conf/config.yaml", "conf/constants/thesis.yaml", "conf/constan
 
 # Library modules each rule calls, so editing them reruns it. CORE_CODE (Snakefile): the physics modules
 # (model, statics, params, ...) that the sensitivity runs and the printed-equations variant build on.
-REPORT_CODE = expand("src/sepipe/{module}.py", module=["report", "tables", "convergence", "published"])
-SENSITIVITY_CODE = CORE_CODE + expand("src/sepipe/{module}.py", module=["sensitivity", "tables", "published"])
-PRINTED_CODE = CORE_CODE + ["src/sepipe/printed.py"]
+REPORT_CODE = expand("src/sepipe/{module}.py", module=["rendering/report", "analysis/tables", "analysis/convergence",
+                                                      "analysis/published"])
+SENSITIVITY_CODE = CORE_CODE + expand("src/sepipe/analysis/{module}.py", module=["sensitivity", "tables", "published"])
+PRINTED_CODE = CORE_CODE + ["src/sepipe/forensics/transcription.py"]
 
 REPORT_TARGETS.append("report/REPRODUCTION.md")
 # plot_figures' figures/{preset}/fig_4_XX.png, linked from the report
@@ -49,7 +50,7 @@ rule compute_climber_balance:
     input:
         REPORT_CONFIG,
         CORE_CODE,
-        "src/sepipe/climber_balance.py",
+        "src/sepipe/analysis/climber_balance.py",
     output:
         csv="data/report/climber_balance.csv",
         png="report/figures/climber_balance.png",

@@ -1,28 +1,14 @@
-"""Shared fixtures: composed configs and SI parameters for both constants presets, small models.
-
-``sepipe.design`` the package attribute is the public API *function* (``sepipe/__init__.py`` re-exports
-``api.design``), which shadows the module of the same name; tests reach the module through
-``sys.modules`` (fixture ``design_mod``).
-"""
+"""Shared fixtures: composed configs and SI parameters for both constants presets, small models."""
 from __future__ import annotations
-
-import sys
 
 import numpy as np
 import pytest
 
 import sepipe
-import sepipe.design  # noqa: F401  (registers the module in sys.modules)
-from sepipe import assumed_modes, fem
-from sepipe.params_config import to_params
+from sepipe.physics import assumed_modes, fem
+from sepipe.pipeline.parameters import to_params
 
 PRESETS = ("consistent", "thesis")
-
-
-@pytest.fixture(scope="session")
-def design_mod():
-    """The module ``sepipe.design`` (not the API function of the same name)."""
-    return sys.modules["sepipe.design"]
 
 
 @pytest.fixture(scope="session")

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from sepipe.climber_balance import balance_table
+from sepipe.analysis.climber_balance import balance_table
 
 
 @pytest.fixture(scope="module")

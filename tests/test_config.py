@@ -4,9 +4,9 @@ from pathlib import Path
 import pytest
 
 import sepipe
-from sepipe.config import conf_dir
-from sepipe.params_config import to_params
-from sepipe.runner import member_label, sweep_members
+from sepipe.pipeline.compose import conf_dir
+from sepipe.pipeline.parameters import to_params
+from sepipe.pipeline.runner import member_label, sweep_members
 
 CASES = sorted(p.stem for p in (conf_dir() / "case").glob("*.yaml"))
 PRESETS = sorted(p.stem for p in (conf_dir() / "constants").glob("*.yaml"))

@@ -15,9 +15,9 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
-from sepipe import assumed_modes, fem
-from sepipe.modal import linear_modes
-from sepipe.shooting import equilibrium_defects, shooting_periods
+from sepipe.physics import assumed_modes, fem
+from sepipe.physics.modal import linear_modes
+from sepipe.physics.shooting import equilibrium_defects, shooting_periods
 
 HOUR = 3600.0
 KM = 1e3

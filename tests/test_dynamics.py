@@ -10,13 +10,13 @@ import numpy as np
 import pytest
 
 import sepipe
-from sepipe import assumed_modes, fem, metrics
-from sepipe import integrate as integrate_mod
-from sepipe import shooting
-from sepipe.api import build_model, initial_state
-from sepipe.integrate import integrate
-from sepipe.modal import linear_modes
-from sepipe.statics import force_scale, solve_equilibrium
+from sepipe.analysis import metrics
+from sepipe.physics import assumed_modes, fem, shooting
+from sepipe.physics import integrate as integrate_mod
+from sepipe.physics.integrate import integrate
+from sepipe.physics.modal import linear_modes
+from sepipe.physics.statics import force_scale, solve_equilibrium
+from sepipe.pipeline.api import build_model, initial_state
 
 KM = 1e3
 HOUR = 3600.0

@@ -12,7 +12,7 @@ import pytest
 import scipy.sparse as sp
 
 import sepipe
-from sepipe import assumed_modes, fem
+from sepipe.physics import assumed_modes, fem
 
 KM = 1e3
 STEP = 10.0  # m
@@ -67,7 +67,7 @@ def test_fem_mass_is_total_mass(p_consistent):
     # All nodal values = 1 is the rigid unit lift of the whole system except inside the first element
     # (v rises linearly from the clamped ground node), so 1^T M 1 = total mass minus the first element's
     # share int rho (1 - (S/h)^2) dS < rho(0) h; relative 3e-4 at 200 elements. A lost point mass is 1e-1.
-    from sepipe.design import ribbon_mass
+    from sepipe.physics.design import ribbon_mass
     p = p_consistent
     m = fem.build(p, 200)
     one = np.ones(m.n)

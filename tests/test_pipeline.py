@@ -209,8 +209,8 @@ def test_every_thesis_figure_names_an_existing_sweep_member():
     e.g. Fig. 4.6 (m_c = 300 t) is counterweight_mass/scale-0.909091.nc."""
     import yaml
 
-    from sepipe.plotting import FIGURES
-    from sepipe.runner import member_label
+    from sepipe.pipeline.runner import member_label
+    from sepipe.rendering.figures import FIGURES
 
     assert sorted(FIGURES) == [f"4_{k:02d}" for k in range(1, 15)]
     for fig_id, spec in FIGURES.items():

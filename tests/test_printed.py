@@ -9,10 +9,12 @@ import numpy as np
 import pytest
 
 import sepipe
-from sepipe import assumed_modes, metrics, printed
-from sepipe.modal import linear_modes
-from sepipe.params_config import to_params
-from sepipe.statics import solve_equilibrium
+from sepipe.analysis import metrics
+from sepipe.forensics import transcription as printed
+from sepipe.physics import assumed_modes
+from sepipe.physics.modal import linear_modes
+from sepipe.physics.statics import solve_equilibrium
+from sepipe.pipeline.parameters import to_params
 
 
 @pytest.fixture(scope="module")

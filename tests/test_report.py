@@ -23,8 +23,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from sepipe import convergence as cv
-from sepipe import published, report, sensitivity
+from sepipe.analysis import convergence as cv
+from sepipe.analysis import published, sensitivity
+from sepipe.rendering import report
 
 RTOL, ATOL = 1e-6, 1e-5
 

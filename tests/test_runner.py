@@ -6,14 +6,15 @@ import pandas as pd
 import pytest
 import xarray as xr
 
-from sepipe.dataset import atomic_output, write_netcdf
-from sepipe.runner import run_case
+from sepipe.analysis.catalog import catalog_case
+from sepipe.pipeline.files import atomic_output, write_netcdf
+from sepipe.pipeline.runner import run_case
 
 TINY = ["sim.duration_h=0.5", "sim.output_step_min=5", "model.n_modes=2"]
 
 
 def test_run_case_writes_the_requested_members_and_their_catalog(tmp_path):
-    paths = run_case(["constants=thesis", "case=station_mass", *TINY], tmp_path, only=["mass_t-50", "mass_t-500"])
+    paths = catalog_case(["constants=thesis", "case=station_mass", *TINY], tmp_path, only=["mass_t-50", "mass_t-500"])
     assert sorted(p.name for p in paths) == ["mass_t-50.nc", "mass_t-500.nc"]
     cat = pd.read_csv(tmp_path / "catalog.csv")
     assert sorted(cat["station_mass_t"]) == [50.0, 500.0]

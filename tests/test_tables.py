@@ -11,8 +11,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from sepipe import convergence as cv
-from sepipe import tables
+from sepipe.analysis import convergence as cv
+from sepipe.analysis import tables
 
 
 def catalog(**columns) -> pd.DataFrame:

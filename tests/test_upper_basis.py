@@ -5,8 +5,9 @@ import numpy as np
 import pytest
 
 import sepipe
-from sepipe import printed, published
-from sepipe.params_config import to_params
+from sepipe.analysis import published
+from sepipe.forensics import transcription as printed
+from sepipe.pipeline.parameters import to_params
 
 
 @pytest.mark.parametrize("m_s", [50.0, 500.0])

@@ -5,10 +5,12 @@ Public interface::
     import sepipe
     cfg = sepipe.compose(["constants=thesis", "station.mass_t=200"])
     sepipe.design(cfg); sepipe.modes(cfg); sepipe.simulate(cfg)
-"""
-__version__ = "0.1.0"
 
-from .api import build_model, design, modes, simulate  # noqa: E402
-from .config import compose  # noqa: E402
+Subpackages, imports flowing one way (docs/architecture.md): ``rendering`` -> ``forensics`` ->
+``analysis`` -> ``pipeline`` -> ``physics``.
+"""
+from ._version import __version__
+from .pipeline.api import build_model, design, modes, simulate
+from .pipeline.compose import compose
 
 __all__ = ["compose", "design", "modes", "simulate", "build_model", "__version__"]

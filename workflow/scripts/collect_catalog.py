@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from sepipe import catalog
+from sepipe.analysis import catalog
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 df = pd.concat([pd.read_csv(p) for p in sm.input], ignore_index=True).sort_values("path", ignore_index=True)

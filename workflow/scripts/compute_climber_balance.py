@@ -3,7 +3,7 @@ import logging
 
 import numpy as np
 
-from sepipe import climber_balance
+from sepipe.analysis import climber_balance
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)

@@ -4,8 +4,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from sepipe import convergence as cv
-from sepipe.tables import markdown
+from sepipe.analysis import convergence as cv
+from sepipe.analysis.tables import markdown
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)

@@ -7,7 +7,7 @@ import logging
 import time
 from pathlib import Path
 
-from sepipe import sensitivity
+from sepipe.analysis import sensitivity
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from sepipe import catalog
+from sepipe.analysis import catalog
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)

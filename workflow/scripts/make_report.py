@@ -8,8 +8,8 @@ from pathlib import Path
 import pandas as pd
 
 import sepipe
-from sepipe import report
-from sepipe.dataset import git_commit
+from sepipe.pipeline.provenance import git_commit
+from sepipe.rendering import report
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)

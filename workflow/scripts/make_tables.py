@@ -4,11 +4,12 @@ from pathlib import Path
 
 import pandas as pd
 
-from sepipe import compose, tables
-from sepipe.design import counterweight_mass
-from sepipe.design import summary as design_summary
-from sepipe.params import KM
-from sepipe.params_config import to_params
+from sepipe import compose
+from sepipe.analysis import tables
+from sepipe.physics.design import counterweight_mass
+from sepipe.physics.design import summary as design_summary
+from sepipe.physics.params import KM
+from sepipe.pipeline.parameters import to_params
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)

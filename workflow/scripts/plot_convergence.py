@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from sepipe import plotting
+from sepipe.rendering import figures as plotting
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)

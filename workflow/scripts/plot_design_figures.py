@@ -2,8 +2,9 @@
 import logging
 from pathlib import Path
 
-from sepipe import compose, plotting
-from sepipe.params_config import to_params
+from sepipe import compose
+from sepipe.pipeline.parameters import to_params
+from sepipe.rendering import figures as plotting
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)

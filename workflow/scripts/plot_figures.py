@@ -10,9 +10,10 @@ import pandas as pd
 import xarray as xr
 import yaml
 
-from sepipe import compose, plotting
-from sepipe.params_config import to_params
-from sepipe.runner import member_label
+from sepipe import compose
+from sepipe.pipeline.parameters import to_params
+from sepipe.pipeline.runner import member_label
+from sepipe.rendering import figures as plotting
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)

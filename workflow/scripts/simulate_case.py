@@ -3,8 +3,8 @@ import logging
 import math
 from pathlib import Path
 
-from sepipe.config import compose
-from sepipe.runner import run_case, sweep_members
+from sepipe.pipeline.compose import compose
+from sepipe.pipeline.runner import run_case, sweep_members
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)
@@ -16,5 +16,5 @@ if sm.params.get("values") is not None:  # a reduced sweep (tiny config): the me
     wanted = [float(v) for v in sm.params["values"]]
     only = [label for (label, _), v in zip(sweep_members(base), base.sweep["values"])
             if any(math.isclose(float(v), w, rel_tol=1e-9) for w in wanted)]
-paths = run_case(overrides, outdir, only=only, catalog=False)  # metrics: rule extract_metrics
+paths = run_case(overrides, outdir, only=only)  # metrics: rule extract_metrics
 logging.info("wrote %d runs to %s", len(paths), outdir)

@@ -1,25 +1,17 @@
-"""xarray datasets of runs and modes, CF-style attributes, provenance and atomic NetCDF writes.
+"""xarray datasets of runs and modes with CF-style variable attributes.
 
 Units at this edge are the thesis': km, h, t. Attributes are strings or numbers only (netCDF4 rejects
 bool, dict and datetime attributes).
 """
 from __future__ import annotations
 
-import datetime as _dt
-import os
-import subprocess
-from contextlib import contextmanager
-from pathlib import Path
-
 import numpy as np
-import scipy
 import xarray as xr
 from omegaconf import DictConfig
 
-from .params import HOUR, KM
-
-REFERENCES = ("Longitudinal Oscillations of the Space Elevator Ribbon (master's thesis), chapters 2-4; "
-              "Cohen & Misra (2007); Pearson (1975)")
+from ..physics.params import HOUR, KM
+from .compose import config_hash, to_yaml
+from .provenance import provenance
 
 
 def _var(dims, data, units, long_name):
@@ -48,8 +40,6 @@ def modes_dataset(model, mo) -> xr.Dataset:
 
 def run_dataset(cfg: DictConfig, model, eq, mo, traj) -> xr.Dataset:
     """One run: time series (km) of the station, upper ribbon, counterweight, fields along xi, modes."""
-    from .config import config_hash, to_yaml
-
     p = model.params
     t_h = traj.t / HOUR
     pr = model.probes
@@ -108,67 +98,3 @@ def run_dataset(cfg: DictConfig, model, eq, mo, traj) -> xr.Dataset:
     ds.attrs["config_hash"] = config_hash(cfg)
     ds.attrs["config_yaml"] = to_yaml(cfg)
     return ds
-
-
-def git_commit() -> str:
-    """HEAD of the repository holding this package (``-dirty`` if its code or configs have uncommitted
-    changes), or "unknown"."""
-    here = Path(__file__).resolve().parent
-    try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=5)
-        if out.returncode != 0:
-            return "unknown"
-        # only the code and configs count: the pipeline's own tracked outputs (report, figures) change by design
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", "src", "conf",
-                                "Snakefile", "rules", "workflow"], cwd=here.parents[1],
-                               capture_output=True, text=True, timeout=5).stdout.strip()
-        return out.stdout.strip() + ("-dirty" if dirty else "")
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-
-
-def provenance(cfg: DictConfig | None = None) -> dict:
-    """Global attributes: CF basics and software versions."""
-    from . import __version__
-
-    now = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
-    title = (cfg.title or cfg.name) if cfg is not None else "sepipe"
-    return {
-        "Conventions": "CF-1.8",
-        "title": f"sepipe: {title}",
-        "source": f"sepipe {__version__} (assumed modes / linear FEM; scipy solve_ivp or CyRK DOP853)",
-        "history": f"{now}: created by sepipe {__version__}",
-        "references": REFERENCES,
-        "sepipe_version": __version__,
-        "git_commit": git_commit(),
-        "numpy_version": np.__version__,
-        "scipy_version": scipy.__version__,
-        "xarray_version": xr.__version__,
-    }
-
-
-@contextmanager
-def atomic_output(path):
-    """Yield a temporary path beside ``path``; on success give it the usual permissions and rename it.
-
-    A failure (or a kill) leaves at most a hidden ``.<name>.<pid>.tmp``, never a file that looks complete.
-    Nest two of these to replace two files only when both were written.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        yield tmp
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-
-
-def write_netcdf(ds: xr.Dataset, path) -> Path:
-    """Write ``ds`` atomically (:func:`atomic_output`) with the netCDF4 engine."""
-    with atomic_output(path) as tmp:
-        ds.to_netcdf(tmp, engine="netcdf4")
-    return Path(path)

@@ -46,9 +46,9 @@ import numpy as np
 import pandas as pd
 from scipy.integrate import solve_ivp
 
-from .assumed_modes import default_quadrature
-from .model import gauss_points
-from .params import HOUR, KM, TONNE, Params
+from ..physics.assumed_modes import default_quadrature
+from ..physics.model import gauss_points
+from ..physics.params import HOUR, KM, TONNE, Params
 
 # --------------------------------------------------------------------------------------------------------
 # switches
@@ -540,7 +540,7 @@ class Hypothesis:
 
     def params(self, base: Params, m_s: float, m_c: float) -> Params:
         """Case parameters (SI): ``base`` with m_s, m_c + dm_c (kg) and this hypothesis' changes."""
-        from .params import geo_radius
+        from ..physics.params import geo_radius
 
         ch = dict(self.changes)
         if "R_G" in ch and ch["R_G"] is None:
@@ -550,8 +550,8 @@ class Hypothesis:
 
 def thesis_params() -> Params:
     """The thesis preset (``constants=thesis``): m_s = 200 t, m_c = 330 t, no climber (SI)."""
-    from .config import compose
-    from .params_config import to_params
+    from ..pipeline.compose import compose
+    from ..pipeline.parameters import to_params
 
     return to_params(compose(["constants=thesis"]))
 
@@ -600,7 +600,7 @@ DIVERGED_KM = 1.0e4  # a station excursion beyond this is a blow-up, not an osci
 
 def _run_case(h: Hypothesis, p: Params) -> dict:
     """Metrics of one 24 h run from rest: dominant and crossing period (h), amplitudes (km), status."""
-    from . import metrics
+    from ..analysis import metrics
 
     nan = float("nan")
     bad = dict(T=nan, Tc=nan, A=nan, Ac=nan, Aup=nan)
@@ -624,7 +624,7 @@ def measure(h: Hypothesis, base: Params | None = None) -> dict:
     at the 6 station masses, ``Aup50`` (upper-ribbon amplitude at 50 t, km), ``cw_T``, ``cw_A`` (4
     counterweight rows), ``T1`` (first linear period, h), ``status`` and the :func:`scores`.
     """
-    from . import published
+    from ..analysis import published
 
     base = thesis_params() if base is None else base
     m_c0 = published.NOMINAL_COUNTERWEIGHT_T * TONNE
@@ -649,7 +649,7 @@ def _rms(x) -> float:
 
 
 def _published():
-    from . import published
+    from ..analysis import published
 
     return (np.array(list(published.TABLE_4_1_PERIOD_H.values())),
             np.array(list(published.TABLE_4_2_AMPLITUDE_KM.values())),
@@ -682,7 +682,7 @@ def offset_fit(m: dict, base: Params, h: Hypothesis) -> float:
     The from-rest amplitude is close to the static station offset, which is linear in m_c; the slope is
     the static one at m_s = 200 t.
     """
-    from . import published
+    from ..analysis import published
 
     mean_excess = float(np.mean(np.array(m["A"]) - _published()[1]))  # km
     p0 = h.params(base, 200 * TONNE, published.NOMINAL_COUNTERWEIGHT_T * TONNE)
@@ -708,7 +708,7 @@ def subset_search(base: Params | None = None, switches: Iterable[str] | None = N
     """
     import itertools
 
-    from . import published
+    from ..analysis import published
 
     base = thesis_params() if base is None else base
     names = sorted(set(TYPOS) - {"De_over_R"} if switches is None else switches)
@@ -753,7 +753,7 @@ def _table(headers, rows) -> str:
 
 def report(hypotheses: list[Hypothesis] | None = None, search: bool = True) -> str:
     """Measure the hypotheses and return the markdown tables of docs/printed_equations.md."""
-    from . import published
+    from ..analysis import published
 
     t0 = time.time()
     base = thesis_params()
@@ -853,7 +853,7 @@ def forensic_table(base: Params | None = None) -> pd.DataFrame:
     Long format, one row per (hypothesis, quantity, case): ``published`` and ``value`` in h or km. The
     literal-index row with the fitted counterweight offset (:func:`offset_fit`) is the third hypothesis.
     """
-    from . import published
+    from ..analysis import published
 
     base = thesis_params() if base is None else base
     f = frozenset

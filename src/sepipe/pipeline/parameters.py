@@ -5,8 +5,8 @@ import math
 
 from omegaconf import DictConfig
 
-from . import design
-from .params import HOUR, KM, TONNE, Params, geo_radius
+from ..physics import design
+from ..physics.params import HOUR, KM, TONNE, Params, geo_radius
 
 
 def _base(cfg: DictConfig) -> dict:

@@ -1,11 +1,10 @@
-"""Command-line entry points: ``sepipe-run`` (a Hydra app) and ``sepipe-collect``.
+"""Command line ``sepipe-run`` (a Hydra app); ``sepipe-collect`` is :func:`sepipe.analysis.catalog.main`.
 
 ``sepipe-run`` composes and validates every requested run (all combinations of a ``-m`` sweep) before Hydra
 starts, so a bad value exits with status 2, one line naming the key, and no output file.
 """
 from __future__ import annotations
 
-import argparse
 import itertools
 import sys
 from pathlib import Path
@@ -18,7 +17,9 @@ from hydra.errors import HydraException
 from omegaconf import DictConfig
 from omegaconf.errors import OmegaConfBaseException
 
-from .config import compose, conf_dir, validate
+from .compose import compose, conf_dir
+from .runner import run_one
+from .validation import validate
 
 
 def one_line(exc: BaseException) -> str:
@@ -66,8 +67,6 @@ def prevalidate(argv: list[str]) -> None:
 
 @hydra.main(config_path=str(conf_dir()), config_name="config", version_base="1.3")
 def _task(cfg: DictConfig) -> None:
-    from .runner import run_one
-
     validate(cfg)
     out = cfg.output or Path(HydraConfig.get().runtime.output_dir) / "run.nc"
     path = run_one(cfg, out)
@@ -85,21 +84,3 @@ def run() -> None:
             print(f"sepipe-run: error: {one_line(exc)}", file=sys.stderr)
             sys.exit(2)
     _task()
-
-
-def collect(argv: list[str] | None = None) -> None:
-    """``sepipe-collect DIR [-o catalog.csv]``: one row per run found under DIR, CSV and NetCDF."""
-    from .catalog import collect as _collect
-
-    ap = argparse.ArgumentParser(prog="sepipe-collect", description=collect.__doc__)
-    ap.add_argument("folder", type=Path)
-    ap.add_argument("-o", "--output", type=Path, default=None, help="CSV path (default DIR/catalog.csv)")
-    args = ap.parse_args(argv)
-    try:
-        df = _collect(args.folder, args.output or args.folder / "catalog.csv")
-    except (FileNotFoundError, ValueError, KeyError) as exc:
-        print(f"sepipe-collect: error: {exc}", file=sys.stderr)
-        sys.exit(2)
-    print(f"{len(df)} runs -> {args.output or args.folder / 'catalog.csv'}")
-
-

@@ -5,21 +5,21 @@ Thin layer between the configuration (thesis units) and the SI numerical core.
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 import xarray as xr
 from omegaconf import DictConfig
 
-from . import assumed_modes, fem
-from . import design as _design
-from .config import Method, Shape, UpperBasis, validate
+from ..physics import assumed_modes, fem
+from ..physics import design as _design
+from ..physics.initial import initial_state as physics_initial_state
+from ..physics.integrate import integrate
+from ..physics.modal import linear_modes
+from ..physics.model import Model
+from ..physics.params import HOUR, KM, Params
+from ..physics.statics import solve_equilibrium
 from .dataset import modes_dataset, run_dataset
-from .integrate import integrate
-from .modal import linear_modes
-from .model import Model
-from .params import HOUR, KM, Params
-from .params_config import to_params
-from .statics import solve_equilibrium
+from .parameters import to_params
+from .schema import Initial, Method, Shape, UpperBasis
+from .validation import validate
 
 
 def build_model(cfg: DictConfig, params: Params | None = None) -> Model:
@@ -48,27 +48,11 @@ def modes(cfg: DictConfig) -> xr.Dataset:
 
 
 def initial_state(cfg: DictConfig, model: Model, eq_q: np.ndarray, mo) -> tuple[np.ndarray, np.ndarray]:
-    """Initial (q, qdot): rest (q = 0) or the equilibrium, plus an optional station offset (thesis 4.7).
-
-    The offset is a shape scaled so that the station moves by ``sim.initial_station_offset_km``:
-    ``static_load``, the static response H^-1 e_S to a radial point load at the station, or ``first_mode``.
-    Velocities start at zero.
-    """
+    """Initial (q, qdot) of ``cfg.sim`` (:func:`sepipe.physics.initial.initial_state`, offset in km)."""
     s = cfg.sim
-    q0 = np.zeros(model.n) if s.initial == "rest" else eq_q.copy()
-    offset = s.initial_station_offset_km * KM
-    if offset != 0.0:
-        station = model.probes["station"]
-        if Shape(s.initial_shape) is Shape.static_load:
-            H = model.stiffness(q0)
-            shape = spla.spsolve(H.tocsc(), station) if sp.issparse(H) else np.linalg.solve(H, station)
-        else:
-            shape = mo.shapes[:, 0]
-        moved = station @ shape
-        if abs(moved) < 1e-12 * np.linalg.norm(shape):
-            raise ValueError(f"sim.initial_shape: the {Shape(s.initial_shape).value} shape does not move the station")
-        q0 = q0 + shape * offset / moved
-    return q0, np.zeros(model.n)
+    first = None if mo is None else mo.shapes[:, 0]
+    return physics_initial_state(model, eq_q, first, start=Initial(s.initial).value,
+                                 station_offset_m=s.initial_station_offset_km * KM, shape=Shape(s.initial_shape).value)
 
 
 def simulate(cfg: DictConfig) -> xr.Dataset:

@@ -18,11 +18,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .design import (area, counterweight_increment_ratio, counterweight_mass, taper_ratio,  # noqa: E402
-                     tension_geo)
-from . import published as pub  # noqa: E402
-from .metrics import oscillation  # noqa: E402
-from .tables import NOISE_KM, at_rest  # noqa: E402
+from ..analysis import published as pub  # noqa: E402
+from ..analysis.metrics import oscillation  # noqa: E402
+from ..analysis.tables import NOISE_KM, at_rest  # noqa: E402
+from ..physics.design import area, counterweight_increment_ratio, counterweight_mass, taper_ratio, tension_geo  # noqa: E402
 
 KM = 1e3
 

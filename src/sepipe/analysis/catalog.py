@@ -1,13 +1,21 @@
-"""Run catalog: one row per NetCDF run found under a folder (pipeline output or a Hydra multirun)."""
+"""Run catalog: one row per NetCDF run (parameters and metrics), and the ``sepipe-collect`` command.
+
+A catalog is made of a folder of runs (pipeline output or a Hydra multirun, :func:`collect`) or while a case
+runs (:func:`catalog_case`).
+"""
 from __future__ import annotations
 
+import argparse
+import sys
 from pathlib import Path
 
 import pandas as pd
 import xarray as xr
 import yaml
 
-from .dataset import atomic_output, provenance
+from ..pipeline.files import atomic_output
+from ..pipeline.provenance import provenance
+from ..pipeline.runner import run_case
 from .metrics import run_metrics
 
 PARAMETERS = {  # column -> dotted config key
@@ -108,3 +116,25 @@ def collect(folder, output=None) -> pd.DataFrame:
     if output is not None:
         write(df, output, f"sepipe run catalog of {folder}")
     return df
+
+
+def catalog_case(overrides: list[str], outdir, only: list[str] | None = None) -> list[Path]:
+    """:func:`~sepipe.pipeline.runner.run_case`, then ``outdir/catalog.csv`` and ``catalog.nc`` of its runs."""
+    rows = []
+    paths = run_case(overrides, outdir, only=only, on_run=lambda path, ds: rows.append(row(path, ds)))
+    write(pd.DataFrame(rows), Path(outdir) / "catalog.csv", f"sepipe run catalog of {outdir}")
+    return paths
+
+
+def main(argv: list[str] | None = None) -> None:
+    """``sepipe-collect DIR [-o catalog.csv]``: one row per run found under DIR, CSV and NetCDF."""
+    ap = argparse.ArgumentParser(prog="sepipe-collect", description=main.__doc__)
+    ap.add_argument("folder", type=Path)
+    ap.add_argument("-o", "--output", type=Path, default=None, help="CSV path (default DIR/catalog.csv)")
+    args = ap.parse_args(argv)
+    try:
+        df = collect(args.folder, args.output or args.folder / "catalog.csv")
+    except (FileNotFoundError, ValueError, KeyError) as exc:
+        print(f"sepipe-collect: error: {exc}", file=sys.stderr)
+        sys.exit(2)
+    print(f"{len(df)} runs -> {args.output or args.folder / 'catalog.csv'}")

@@ -21,15 +21,15 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
+from ..physics.design import counterweight_increment_ratio, counterweight_mass, summary
+from ..physics.modal import linear_modes
+from ..physics.params import KM, TONNE, geo_radius
+from ..physics.statics import solve_equilibrium
+from ..pipeline.api import build_model, simulate
+from ..pipeline.compose import compose
+from ..pipeline.parameters import to_params
 from . import published
-from .api import build_model, simulate
-from .config import compose
-from .design import counterweight_increment_ratio, counterweight_mass, summary
 from .metrics import run_metrics
-from .modal import linear_modes
-from .params import KM, TONNE, geo_radius
-from .params_config import to_params
-from .statics import solve_equilibrium
 from .tables import unless_at_rest
 
 BASELINE = ["constants=thesis", "case=baseline"]

@@ -1,4 +1,4 @@
-"""Run a case (and its sweep) in-process: one NetCDF per run, written atomically, plus the case catalog."""
+"""Run a case (and its sweep) in-process: one NetCDF per run, written atomically, and their list runs.csv."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -6,8 +6,9 @@ from pathlib import Path
 import pandas as pd
 from omegaconf import DictConfig
 
-from .config import compose
-from .dataset import atomic_output, write_netcdf
+from .api import simulate
+from .compose import compose
+from .files import atomic_output, write_netcdf
 
 
 def member_label(key: str, value) -> str:
@@ -26,22 +27,17 @@ def sweep_members(cfg: DictConfig) -> list[tuple[str, list[str]]]:
 
 def run_one(cfg: DictConfig, output) -> Path:
     """Simulate one composed config and write its NetCDF atomically."""
-    from .api import simulate
-
     return write_netcdf(simulate(cfg), output)
 
 
-def run_case(overrides: list[str], outdir, only: list[str] | None = None, catalog: bool = True) -> list[Path]:
+def run_case(overrides: list[str], outdir, only: list[str] | None = None, on_run=None) -> list[Path]:
     """Run every sweep member of the case chosen by ``overrides`` into ``outdir/<label>.nc``.
 
     All members are composed and validated before the first simulation, so a bad value fails before any
-    file is written. Then ``outdir/runs.csv`` (label, path) lists exactly these runs, and with ``catalog``
-    ``outdir/catalog.csv`` and ``catalog.nc`` hold their metrics (the pipeline extracts those in a rule of
-    its own). A file left over from an older sweep in the same folder is in neither.
+    file is written. Then ``outdir/runs.csv`` (label, path) lists exactly these runs; a file left over from
+    an older sweep in the same folder is not in it. ``on_run(path, dataset)`` is called after each write
+    (:func:`sepipe.analysis.catalog.catalog_case` uses it to extract metrics without re-reading the file).
     """
-    from . import catalog as catalog_mod
-    from .api import simulate
-
     outdir = Path(outdir)
     base = compose(overrides)
     all_members = sweep_members(base)
@@ -52,14 +48,12 @@ def run_case(overrides: list[str], outdir, only: list[str] | None = None, catalo
                              f"the case has {', '.join(label for label, _ in all_members)}")
     members = [(label, compose(overrides + extra)) for label, extra in all_members
                if only is None or label in only]
-    rows, paths = [], []
+    paths = []
     for label, cfg in members:
         ds = simulate(cfg)
         paths.append(write_netcdf(ds, outdir / f"{label}.nc"))
-        if catalog:
-            rows.append(catalog_mod.row(paths[-1], ds))
-    if catalog:
-        catalog_mod.write(pd.DataFrame(rows), outdir / "catalog.csv", f"sepipe run catalog of {outdir}")
+        if on_run is not None:
+            on_run(paths[-1], ds)
     with atomic_output(outdir / "runs.csv") as tmp:
         pd.DataFrame({"label": [m[0] for m in members], "path": [str(p) for p in paths]}).to_csv(tmp, index=False)
     return paths

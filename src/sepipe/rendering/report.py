@@ -24,15 +24,15 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import convergence as cv
-from . import published as pub
-from . import tables
-from .tables import NOISE_KM, at_rest, unless_at_rest
+from ..analysis import convergence as cv
+from ..analysis import published as pub
+from ..analysis import tables
+from ..analysis.tables import NOISE_KM, at_rest, unless_at_rest
 
 PRESETS = ("thesis", "consistent")
 CONVERGED_PCT = cv.TOL_PCT  # "converged" = changes below 0.1 %
 TANGENT_KM = 1.0  # a trajectory that passes its start by less than 1 km counts as tangent to it (thesis 4.4)
-REFERENCE_DIR = Path(__file__).resolve().parents[2] / "data" / "reference"
+REFERENCE_DIR = Path(__file__).resolve().parents[3] / "data" / "reference"
 
 
 # ----------------------------------------------------------------------------------------------- selection
@@ -873,13 +873,14 @@ COMPARED = {
 
 def reduced_inputs(workdir) -> dict:
     """Runs, sensitivity and checks on the reduced grid (:data:`REDUCED`): the frames ``build_report`` takes."""
-    from . import sensitivity as S
-    from .runner import run_case
+    from ..analysis import sensitivity as S
+    from ..analysis.catalog import catalog_case
 
     workdir = Path(workdir)
     for preset in PRESETS:
         for case, labels in REDUCED["members"].items():
-            run_case([f"constants={preset}", f"case={case}", *REDUCED["extra"]], workdir / preset / case, only=labels)
+            catalog_case([f"constants={preset}", f"case={case}", *REDUCED["extra"]], workdir / preset / case,
+                         only=labels)
     cat = pd.concat([pd.read_csv(workdir / p / c / "catalog.csv") for p in PRESETS for c in REDUCED["members"]],
                     ignore_index=True)
     items = [it for it in S.ITEMS if it[0] in REDUCED["sensitivity"]]

@@ -16,12 +16,12 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .api import build_model
-from .config import compose
-from .design import counterweight_increment_ratio
-from .params import KM, TONNE
-from .params_config import to_params
-from .statics import solve_equilibrium
+from ..physics.design import counterweight_increment_ratio
+from ..physics.params import KM, TONNE
+from ..physics.statics import solve_equilibrium
+from ..pipeline.api import build_model
+from ..pipeline.compose import compose
+from ..pipeline.parameters import to_params
 
 PROBE_CLIMBER_KG = 1000.0
 PROBE_COUNTERWEIGHT_KG = TONNE

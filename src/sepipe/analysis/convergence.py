@@ -20,7 +20,7 @@ TOL_PCT = 0.1  # "converged": the change from N-1 to N is below 0.1 %
 
 def fem_linear_modes(base_overrides: list[str], n_elements: list[int]) -> pd.DataFrame:
     """First and second linear period (h) of the FEM model on each mesh, via :func:`sepipe.modes`."""
-    from . import compose, modes
+    from .. import compose, modes
 
     rows = []
     for n in n_elements:

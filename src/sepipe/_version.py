@@ -1,0 +1,2 @@
+"""The package version, in one place (read by the package and by provenance)."""
+__version__ = "0.1.0"

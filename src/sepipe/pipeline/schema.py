@@ -1,0 +1,136 @@
+"""Hydra structured configuration: the schema of every key (thesis units in the key names).
+
+The dataclasses below are registered in Hydra's ConfigStore as ``base_config``; ``conf/config.yaml`` starts
+from it, so Hydra itself rejects unknown keys and wrong types. Value ranges are checked by
+:mod:`sepipe.pipeline.validation`; composition is :mod:`sepipe.pipeline.compose`.
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import Any, List, Optional
+
+from hydra.core.config_store import ConfigStore
+from omegaconf import OmegaConf
+
+
+class Method(str, Enum):
+    assumed_modes = "assumed_modes"
+    fem = "fem"
+
+
+class UpperBasis(str, Enum):
+    lowest = "lowest"  # phi_j, j = 1..N on the upper ribbon (the derivation)
+    printed_index = "printed_index"  # j = N+1..2N, section 3.3 read literally (reproduces the thesis)
+
+
+class Initial(str, Enum):
+    rest = "rest"  # q = 0, qdot = 0 (thesis 4.1)
+    equilibrium = "equilibrium"  # q = q*, the static solution
+
+
+class Shape(str, Enum):
+    static_load = "static_load"  # static response to a radial point load at the station
+    first_mode = "first_mode"  # first linear mode
+
+
+@dataclass
+class ConstantsConfig:
+    name: str = "consistent"
+    earth_radius_km: float = 6378.0
+    mu_km3_s2: float = 398600.44
+    day_h: float = 24.0  # Omega = 2 pi / day ("2 pi rad / 24 h", thesis 2.1)
+    geo_radius_km: Optional[float] = None  # null: (mu / Omega^2)^(1/3)
+    gravity_m_s2: Optional[float] = None  # null: mu / R^2
+    char_height_km: float = 2750.0
+    area_max_mm2: float = 10.0
+    youngs_modulus_gpa: float = 1000.0
+    prestrain: float = 0.035
+
+
+@dataclass
+class RibbonConfig:
+    length_km: float = 100000.0  # stretched total length L
+    lower_length_km: Optional[float] = None  # null: eq. 2.15
+    upper_length_km: Optional[float] = None  # null: eq. 2.16
+
+
+@dataclass
+class StationConfig:
+    mass_t: float = 200.0
+
+
+@dataclass
+class CounterweightConfig:
+    mass_t: Optional[float] = None  # null: eq. 2.13
+    scale: float = 1.0
+
+
+@dataclass
+class ClimberConfig:
+    mass_kg: float = 0.0
+    position_km: float = 20000.0  # unstretched coordinate from the ground (thesis d_e, eq. 3.6)
+    radial_inertia: bool = False  # the thesis omits it (eq. 3.11)
+
+
+@dataclass
+class ModelConfig:
+    method: Method = Method.assumed_modes
+    n_modes: int = 5
+    n_elements: int = 200
+    n_quad: Optional[int] = None  # Gauss points per segment; null: 2 N + 16
+    n_xi: int = 41
+    n_linear_modes: int = 6
+    upper_basis: UpperBasis = UpperBasis.lowest  # assumed modes only
+
+
+@dataclass
+class SimConfig:
+    duration_h: float = 24.0
+    output_step_min: float = 2.0
+    initial: Initial = Initial.rest
+    initial_station_offset_km: float = 0.0
+    initial_shape: Shape = Shape.static_load
+    solver: str = "DOP853"
+    backend: str = "auto"  # auto | scipy | cyrk (compiled DOP853, assumed modes only)
+    rtol: float = 1e-9
+    atol_m: float = 1e-4
+
+
+@dataclass
+class SweepConfig:
+    key: Optional[str] = None  # a dotted config key swept by the pipeline
+    values: List[Any] = field(default_factory=list)
+
+
+@dataclass
+class Config:
+    name: str = "baseline"
+    title: str = ""
+    output: Optional[str] = None  # NetCDF path; null: run.nc in Hydra's output directory
+    constants: ConstantsConfig = field(default_factory=ConstantsConfig)
+    ribbon: RibbonConfig = field(default_factory=RibbonConfig)
+    station: StationConfig = field(default_factory=StationConfig)
+    counterweight: CounterweightConfig = field(default_factory=CounterweightConfig)
+    climber: ClimberConfig = field(default_factory=ClimberConfig)
+    model: ModelConfig = field(default_factory=ModelConfig)
+    sim: SimConfig = field(default_factory=SimConfig)
+    sweep: SweepConfig = field(default_factory=SweepConfig)
+
+
+SOLVERS = ("RK45", "DOP853", "Radau", "BDF", "LSODA", "RK23")
+
+
+def register() -> None:
+    """Register the schema as ``base_config`` and the ``sepipe_pid`` resolver (idempotent).
+
+    ``sepipe_pid`` makes Hydra's default run/sweep folders unique per process, so two runs started in the
+    same second never share a folder.
+    """
+    ConfigStore.instance().store(name="base_config", node=Config)
+    if not OmegaConf.has_resolver("sepipe_pid"):
+        OmegaConf.register_new_resolver("sepipe_pid", lambda: str(os.getpid()))
+
+
+register()
