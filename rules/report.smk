@@ -1,18 +1,13 @@
-# Reproduction report (issue "Reproduction report"): included from the Snakefile, which defines PRESETS and
-# REPORT_TARGETS before the include and puts REPORT_TARGETS into rule all.
+# Stage 5, report: sensitivity of the thesis baseline, the printed-equations variant, the climber balance and
+# the reproduction report report/REPRODUCTION.md (with the tables and figures behind it).
 REPORT_CASES = [c for c in ["station_mass", "counterweight_mass", "climber_mass", "station_offset",
                              "convergence", "convergence_fem"] if c in CASES]
 REPORT_CONFIG = ["conf/config.yaml", "conf/constants/thesis.yaml", "conf/constants/consistent.yaml",
                  "conf/case/baseline.yaml", "conf/case/station_offset.yaml"]
-
-# Library modules each rule calls, so editing them reruns it. CORE_CODE (Snakefile): the physics modules
-# (model, statics, params, ...) that the sensitivity runs and the printed-equations variant build on.
-REPORT_CODE = expand("src/sepipe/{module}.py", module=["rendering/report", "analysis/tables", "analysis/convergence",
-                                                      "analysis/published"])
-SENSITIVITY_CODE = CORE_CODE + expand("src/sepipe/analysis/{module}.py", module=["sensitivity", "tables", "published"])
-PRINTED_CODE = CORE_CODE + ["src/sepipe/forensics/transcription.py"]
-
-REPORT_TARGETS.append("report/REPRODUCTION.md")
+# Library code each rule calls (rules/common.smk globs each subpackage), so editing it reruns the rule.
+REPORT_CODE = ANALYSIS_CODE + RENDERING_CODE
+SENSITIVITY_CODE = SIM_CODE + ANALYSIS_CODE
+PRINTED_CODE = SIM_CODE + ANALYSIS_CODE + FORENSICS_CODE
 # plot_figures' figures/{preset}/fig_4_XX.png, linked from the report
 REPORT_FIGURES = [f for f in FIGURE_FILES if f.endswith(".png")]
 
@@ -49,8 +44,7 @@ rule compute_printed_variant:
 rule compute_climber_balance:
     input:
         REPORT_CONFIG,
-        CORE_CODE,
-        "src/sepipe/analysis/climber_balance.py",
+        SIM_CODE + ANALYSIS_CODE + RENDERING_CODE,
     output:
         csv="data/report/climber_balance.csv",
         png="report/figures/climber_balance.png",
@@ -66,13 +60,13 @@ rule make_report:
     input:
         config=REPORT_CONFIG,
         code=REPORT_CODE,
-        runs=expand("data/metrics/{preset}/{case}.csv", preset=PRESETS, case=REPORT_CASES),
-        sensitivity="data/report/sensitivity.csv",
-        attribution="data/report/attribution.csv",
-        design="data/report/design_checks.csv",
-        linear="data/report/linear_periods.csv",
-        printed="data/report/printed_variant.csv",
-        climber_balance="data/report/climber_balance.csv",
+        runs=expand(rules.extract_metrics.output.csv, preset=PRESETS, case=REPORT_CASES),
+        sensitivity=rules.compute_sensitivity.output.sensitivity,
+        attribution=rules.compute_sensitivity.output.attribution,
+        design=rules.compute_sensitivity.output.design_checks,
+        linear=rules.compute_sensitivity.output.linear_periods,
+        printed=rules.compute_printed_variant.output[0],
+        climber_balance=rules.compute_climber_balance.output.csv,
         figures=REPORT_FIGURES,
     output:
         report="report/REPRODUCTION.md",

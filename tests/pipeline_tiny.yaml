@@ -8,4 +8,6 @@ sweep_values:
   station_mass: [50.0, 200.0, 500.0]
   convergence: [1, 2, 3]
   convergence_fem: [25, 50]
-fem_modes_elements: [100, 200]
+analysis:
+  convergence:
+    fem_modes_elements: [100, 200]

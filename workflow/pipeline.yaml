@@ -1,5 +1,6 @@
-# Snakemake settings of the full reproduction (`snakemake -j2`). The DAG test overrides these with
-# tests/pipeline_tiny.yaml (N = 2, short runs, reduced sweeps).
+# Snakemake settings of the full reproduction (`snakemake -j2`), validated against
+# workflow/schemas/pipeline.schema.yaml at start. The DAG test overrides them with tests/pipeline_tiny.yaml
+# (N = 2, short runs, reduced sweeps).
 # thesis_printed = thesis constants + the printed equations' upper index read literally (reproduces the
 # published periods; see docs/printed_equations.md)
 presets: [thesis, consistent, thesis_printed]
@@ -11,5 +12,17 @@ cases: [baseline, station_mass, counterweight_mass, climber_mass, climber_positi
 overrides: []
 # case -> the sweep values to run, a subset of the case's sweep.values (empty: every member)
 sweep_values: {}
-# FEM meshes (elements per ribbon segment) whose linear modes are the convergence study's reference
-fem_modes_elements: [500, 3000]
+# parameters of the analysis rules
+analysis:
+  convergence:
+    # FEM meshes (elements per ribbon segment) whose linear modes are the convergence study's reference
+    fem_modes_elements: [500, 3000]
+    # "converged": the change from N-1 to N stays below this (percent)
+    tol_pct: 0.1
+  climber_balance:
+    # unstretched climber positions (km from the ground): start, stop (inclusive), step
+    positions_km: [1000.0, 96000.0, 1000.0]
+    # the converged static response: FEM with this many elements per segment (N = 5 assumed modes are
+    # 17 % off at 2000 km), consistent preset (q = 0 exact equilibrium)
+    preset: consistent
+    n_elements: 500

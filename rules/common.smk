@@ -1,0 +1,66 @@
+# Shared by every stage: the validated settings, the code each stage depends on, wildcard constraints.
+# Rules are verb_noun; each rule's script has the rule's name (workflow/scripts/<rule>.py) and calls library
+# functions. Config files and the library modules a rule calls are its inputs, so editing a case reruns only
+# what depends on it, and editing the physics reruns the simulations.
+import os
+import sys
+from pathlib import Path
+
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import validate
+
+validate(config, "../workflow/schemas/pipeline.schema.yaml")  # fills the schema's defaults, one clear error
+
+PRESETS = config["presets"]
+CASES = config["cases"]
+OVERRIDES = list(config["overrides"])
+SWEEP_VALUES = dict(config["sweep_values"] or {})  # case -> sweep values to run (tiny config)
+ANALYSIS = config["analysis"]
+# presets with their own constants, for the design figures (thesis_printed shares the thesis' constants)
+DESIGN_PRESETS = [p for p in config.get("design_presets") or PRESETS if p in PRESETS]
+_missing = [f"presets: {p} (no conf/constants/{p}.yaml)" for p in PRESETS if not Path(f"conf/constants/{p}.yaml").is_file()]
+_missing += [f"cases: {c} (no conf/case/{c}.yaml)" for c in CASES if not Path(f"conf/case/{c}.yaml").is_file()]
+if _missing:
+    raise WorkflowError(f"workflow/pipeline.yaml: {'; '.join(_missing)}")
+PY = sys.executable  # the interpreter for shell: rules, never a bare `python` from PATH
+# Every sepipe.compose() of the jobs reads this workflow's conf/ (envvars: also passed on to cluster jobs).
+os.environ["SEPIPE_CONF_DIR"] = str(Path(workflow.basedir) / "conf")
+
+
+envvars:
+    "SEPIPE_CONF_DIR",
+
+
+CONF = "conf/config.yaml"
+CONSTANTS = "conf/constants/{preset}.yaml"
+METRICS = "data/metrics/{preset}"
+
+
+def code(*packages):
+    """Every module of the given sepipe subpackages (globbed: a new module cannot be left out)."""
+    return sorted(str(p) for pkg in packages for p in Path("src/sepipe", pkg).rglob("*") if p.is_file()
+                  and p.suffix in (".py", ".md") and "__pycache__" not in p.parts)
+
+
+# simulate_case depends on the physics and the pipeline (and the package's top level)
+SIM_CODE = code("physics", "pipeline") + ["src/sepipe/__init__.py", "src/sepipe/_version.py"]
+ANALYSIS_CODE = code("analysis")
+RENDERING_CODE = code("rendering")
+FORENSICS_CODE = code("forensics")
+# metric extraction is its own rule: editing it re-extracts without re-simulating
+METRICS_CODE = ["src/sepipe/analysis/metrics.py", "src/sepipe/analysis/catalog.py"]
+
+FIGURES = [f"4_{k:02d}" for k in range(1, 15)]
+TABLES = ["table_4_1", "table_4_2", "table_4_3", "table_4_4", "design"]
+FIGURE_CASES = ["baseline", "station_mass", "counterweight_mass", "climber_mass", "station_offset"]
+FIGURE_FILES = expand("figures/{preset}/fig_{fig}.{ext}", preset=PRESETS, fig=FIGURES, ext=["png", "pdf"])
+TABLE_FILES = expand("data/tables/{preset}/{table}.{ext}", preset=PRESETS, table=TABLES + ["convergence"],
+                     ext=["csv", "md"])
+
+
+wildcard_constraints:
+    preset="|".join(PRESETS),
+    case="|".join(CASES),
+
+
+localrules: all, extract_metrics, collect_catalog, make_tables

@@ -1,0 +1,50 @@
+# Stage 4, figures: the thesis' Figures 4.1-4.14 per preset, the convergence figure and the chapter-2 design
+# curves -> figures/{preset}/, figures/design/ (PNG and PDF).
+
+
+rule plot_figures:
+    input:
+        config=[CONF, CONSTANTS],
+        cases=expand("conf/case/{case}.yaml", case=FIGURE_CASES),
+        runs=expand(rules.simulate_case.output[0], case=FIGURE_CASES, allow_missing=True),
+        code=ANALYSIS_CODE + RENDERING_CODE + SIM_CODE,
+    output:
+        expand("figures/{{preset}}/fig_{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
+    log:
+        "logs/plot_figures/{preset}.log",
+    params:
+        figures=FIGURES,
+        outdir="figures/{preset}",
+    script:
+        "../workflow/scripts/plot_figures.py"
+
+
+rule plot_convergence:
+    input:
+        csv=rules.compute_convergence.output.csv,
+        code=ANALYSIS_CODE + RENDERING_CODE,
+    output:
+        png="figures/{preset}/convergence.png",
+        pdf="figures/{preset}/convergence.pdf",
+    log:
+        "logs/plot_convergence/{preset}.log",
+    script:
+        "../workflow/scripts/plot_convergence.py"
+
+
+rule plot_design_figures:
+    input:
+        CONF,
+        expand(CONSTANTS, preset=DESIGN_PRESETS),
+        ANALYSIS_CODE + RENDERING_CODE + SIM_CODE,
+    output:
+        area_tension_png="figures/design/area_tension.png",
+        area_tension_pdf="figures/design/area_tension.pdf",
+        counterweight_png="figures/design/counterweight_mass.png",
+        counterweight_pdf="figures/design/counterweight_mass.pdf",
+    log:
+        "logs/plot_design_figures.log",
+    params:
+        presets=DESIGN_PRESETS,
+    script:
+        "../workflow/scripts/plot_design_figures.py"

@@ -1,0 +1,74 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: settings of the sepipe workflow (workflow/pipeline.yaml; a --configfile may override them)
+type: object
+additionalProperties: false
+properties:
+  presets:
+    description: constants presets (conf/constants/<name>.yaml) to reproduce
+    type: array
+    items: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+    minItems: 1
+    uniqueItems: true
+  design_presets:
+    description: presets drawn in the chapter-2 design figures (a subset of presets)
+    type: array
+    items: {type: string}
+  cases:
+    description: cases (conf/case/<name>.yaml) to run under every preset
+    type: array
+    items: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+    minItems: 1
+    uniqueItems: true
+  overrides:
+    description: Hydra overrides appended to every simulation
+    type: array
+    items: {type: string}
+    default: []
+  sweep_values:
+    description: case -> the sweep values to run (a subset of the case's sweep.values)
+    type: [object, "null"]
+    additionalProperties:
+      type: array
+      items: {type: number}
+    default: {}
+  analysis:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      convergence:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          fem_modes_elements:
+            description: FEM meshes (elements per segment) of the convergence study's reference modes
+            type: array
+            items: {type: integer, minimum: 2}
+            minItems: 1
+            default: [500, 3000]
+          tol_pct:
+            description: convergence threshold on the change from N-1 to N (percent)
+            type: number
+            exclusiveMinimum: 0
+            default: 0.1
+      climber_balance:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          positions_km:
+            description: start, stop (inclusive), step of the climber positions (km, unstretched)
+            type: array
+            items: {type: number}
+            minItems: 3
+            maxItems: 3
+            default: [1000.0, 96000.0, 1000.0]
+          preset:
+            type: string
+            default: consistent
+          n_elements:
+            type: integer
+            minimum: 2
+            default: 500
+required: [presets, cases]
