@@ -1,4 +1,4 @@
-# Entry point of every run: the schema (base_config, sepipe/config.py), a constants preset and a case.
+# Entry point of every run: the schema (base_config, sepipe/pipeline/schema.py), a constants preset and a case.
 defaults:
   - base_config
   - constants: consistent

@@ -23,7 +23,7 @@ from scipy.optimize import brentq
 
 from ..physics.design import counterweight_increment_ratio, counterweight_mass, summary
 from ..physics.modal import linear_modes
-from ..physics.params import KM, TONNE, geo_radius
+from ..physics.params import KM, SIDEREAL_DAY_H, TONNE, geo_radius
 from ..physics.statics import solve_equilibrium
 from ..pipeline.api import build_model, simulate
 from ..pipeline.compose import compose
@@ -33,7 +33,6 @@ from .metrics import run_metrics
 from .tables import unless_at_rest
 
 BASELINE = ["constants=thesis", "case=baseline"]
-SIDEREAL_DAY_H = 23.9344696
 
 # (label, overrides applied to BASELINE); a group override such as "constants=..." replaces the baseline's.
 ITEMS: list[tuple[str, list[str]]] = [
@@ -88,7 +87,7 @@ def station_metrics(cfg, ds) -> dict:
     """Station metrics of one run (km, h) plus the equilibrium offsets and the residual at q = 0 (N)."""
     m = run_metrics(ds)
     p = to_params(cfg)
-    ref_radius = (p.R + p.L01 * (1 + p.eps0)) / KM
+    ref_radius = p.station_radius / KM
     sync = synchronous_radius_km(cfg)
     keep = ["station_amplitude_km", "station_min_km", "station_max_km", "station_period_h",
             "station_crossing_period_h", "first_mode_period_h", "station_equilibrium_km",
@@ -171,7 +170,7 @@ def _case_numbers(cfg) -> dict:
     p = to_params(cfg)
     return {"counterweight_mass_t": p.m_c / TONNE, "geo_radius_km": p.R_G / KM, "lower_length_km": p.L01 / KM,
             "synchronous_radius_km": synchronous_radius_km(cfg),
-            "station_reference_radius_km": (p.R + p.L01 * (1 + p.eps0)) / KM, **equilibrium(cfg)}
+            "station_reference_radius_km": p.station_radius / KM, **equilibrium(cfg)}
 
 
 def zero_offset_counterweight_t(cfg) -> float:
