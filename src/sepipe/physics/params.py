@@ -12,6 +12,7 @@ from dataclasses import dataclass, replace
 KM = 1.0e3  # m
 TONNE = 1.0e3  # kg
 HOUR = 3600.0  # s
+SIDEREAL_DAY_H = 23.9344696  # h, one turn of the Earth relative to the stars (IERS)
 
 
 @dataclass(frozen=True)
