@@ -74,6 +74,8 @@ rule make_report:
         fig_convergence="report/figures/convergence.png",
         tables="data/report/thesis_tables.csv",
         convergence="data/report/convergence.csv",
+        # sepipe version, git commit and time of this build (not committed; the report names no commit)
+        provenance="data/report/provenance.yaml",
     log:
         "logs/make_report.log",
     script:

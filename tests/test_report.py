@@ -1,9 +1,9 @@
 """The reproduction report's numbers, regenerated on a reduced grid and compared with committed references.
 
-The reduced grid (``sepipe.report.REDUCED``: N = 3, 12 h runs, a few sweep members and sensitivity items,
-FEM with 50 elements) takes about 30 s. Its tables are compared with ``data/reference/report_*.csv``; after an
-intended change of the physics regenerate them with ``.venv/bin/python -m sepipe.report --write-reference``
-and commit the diff together with the change.
+The reduced grid (``sepipe.analysis.regression.REDUCED``: N = 3, 12 h runs, a few sweep members and sensitivity
+items, FEM with 50 elements) takes about 30 s. Its tables are compared with ``data/reference/report_*.csv``;
+after an intended change of the physics regenerate them with
+``.venv/bin/python -m sepipe.analysis.regression --write-reference`` and commit the diff together with the change.
 
 Tolerance: rtol = 1e-6, atol = 1e-5 (in the column's unit: km, h, t, N, %). The runs integrate with
 rtol = 1e-9, the linear periods and equilibria are solved to round-off, and amplitudes are extremes of the
@@ -24,22 +24,24 @@ import pandas as pd
 import pytest
 
 from sepipe.analysis import convergence as cv
-from sepipe.analysis import published, sensitivity
+from sepipe.analysis import published, regression, sensitivity, verdicts
+from sepipe.pipeline.provenance import git_commit
 from sepipe.rendering import report
+from sepipe.rendering.labels import fem_name
 
 RTOL, ATOL = 1e-6, 1e-5
 
 
 @pytest.fixture(scope="module")
 def reduced(tmp_path_factory):
-    inputs = report.reduced_inputs(tmp_path_factory.mktemp("reduced"))
-    return inputs, report.reduced_frames(inputs)
+    inputs = regression.reduced_inputs(tmp_path_factory.mktemp("reduced"))
+    return inputs, regression.reduced_frames(inputs)
 
 
-@pytest.mark.parametrize("name", list(report.COMPARED))
+@pytest.mark.parametrize("name", list(regression.COMPARED))
 def test_reduced_grid_matches_reference(reduced, name):
     _, frames = reduced
-    problems = report.compare(name, frames[name], report.read_reference(name), RTOL, ATOL)
+    problems = regression.compare(name, frames[name], regression.read_reference(name), RTOL, ATOL)
     assert not problems, "\n".join(problems[:20])
 
 
@@ -51,16 +53,20 @@ def test_report_markdown_is_complete(reduced):
         assert heading in text
     assert not re.search(r"\bnan\b", text, re.I)  # every number was filled in or marked "—"
     assert "{" not in text.replace("{preset}", "").replace("{case}", "")  # no unfilled template field
+    # no version or commit in the report (an unchanged result leaves it unchanged): they go to provenance.yaml
+    commit = git_commit().removesuffix("-dirty")
+    assert "commit `" not in text and (commit == "unknown" or commit not in text)
+    assert "`data/report/provenance.yaml`" in text
 
 
 def test_changed_physics_fails(reduced):
     """A sidereal instead of a solar day must show up as a mismatch against the reference baseline row."""
-    ref = report.read_reference("sensitivity")
+    ref = regression.read_reference("sensitivity")
     items = [("baseline", [f"constants.day_h={sensitivity.SIDEREAL_DAY_H}"])]
-    new = sensitivity.sensitivity_table(items, extra=report.REDUCED["extra"])
-    assert report.compare("sensitivity", new, ref[ref["label"] == "baseline"], RTOL, ATOL)
-    same = sensitivity.sensitivity_table([("baseline", [])], extra=report.REDUCED["extra"])
-    assert not report.compare("sensitivity", same, ref[ref["label"] == "baseline"], RTOL, ATOL)
+    new = sensitivity.sensitivity_table(items, extra=regression.REDUCED["extra"])
+    assert regression.compare("sensitivity", new, ref[ref["label"] == "baseline"], RTOL, ATOL)
+    same = sensitivity.sensitivity_table([("baseline", [])], extra=regression.REDUCED["extra"])
+    assert not regression.compare("sensitivity", same, ref[ref["label"] == "baseline"], RTOL, ATOL)
 
 
 def test_consistent_preset_has_no_oscillation_from_rest(reduced):
@@ -90,9 +96,9 @@ def test_missing_reference_or_column_raises():
     with pytest.raises(KeyError, match="climber_1000kg"):  # its reference item is not among the items
         sensitivity.sensitivity_table([("climber_1000kg_inertia", [])])
     cat = pd.DataFrame({"preset": ["thesis"], "case": ["station_mass"], "station_mass_t": [50.0]})
-    assert report.pick(cat, "thesis", "station_mass", station_mass_t=100.0) is None  # no matching row
+    assert verdicts.pick(cat, "thesis", "station_mass", station_mass_t=100.0) is None  # no matching row
     with pytest.raises(KeyError, match="climber_mass_kg"):
-        report.pick(cat, "thesis", "station_mass", climber_mass_kg=100.0)
+        verdicts.pick(cat, "thesis", "station_mass", climber_mass_kg=100.0)
 
 
 def test_thesis_tables_deviation_and_selection():
@@ -101,7 +107,7 @@ def test_thesis_tables_deviation_and_selection():
                         "station_period_h": [4.53 * 1.1], "first_mode_period_h": [4.53], "station_amplitude_km": [2.2],
                         "counterweight_amplitude_km": [1.0], "counterweight_scale": [1.0],
                         "counterweight_mass_t": [330.0], "climber_mass_kg": [0.0], "climber_position_km": [20000.0]})
-    tab = report.thesis_tables(cat).set_index(["table", "quantity"])
+    tab = verdicts.thesis_tables(cat).set_index(["table", "quantity"])
     assert tab.loc[("4.1", "T_s dominant (h)"), "deviation_pct"] == pytest.approx(10.0)
     assert tab.loc[("4.1", "T_1 linear (h)"), "deviation_pct"] == pytest.approx(0.0)
     assert tab.loc[("4.4", "A_c (km)"), "deviation_pct"] == pytest.approx(100 * (1.0 / 2.0 - 1))
@@ -123,8 +129,8 @@ def test_convergence_verdict_is_sepipe_convergence():
     cat = pd.DataFrame(rows)
     linear = pd.DataFrame({"preset": ["thesis"], "station_mass_t": [200.0], "method": ["fem"], "n": [1000],
                            "first_mode_period_h": [1.16]})
-    conv = report.convergence_table(cat, linear)
-    verdict = report.convergence_verdict(conv).set_index("quantity")
+    conv = verdicts.convergence_table(cat, linear)
+    verdict = verdicts.convergence_verdict(conv).set_index("quantity")
     table = cv.convergence_table(cat[cat["case"] == "convergence"], cat[cat["case"] == "convergence_fem"],
                                  pd.DataFrame({"n_elements": [1000], "first_mode_period_h": [1.16]}))
     expected = cv.converged_n(table).set_index("quantity")
@@ -132,7 +138,8 @@ def test_convergence_verdict_is_sepipe_convergence():
         np.testing.assert_array_equal(verdict[col], expected.loc[verdict.index, col])
     v = verdict.loc["first_mode_period_h"]
     assert (v["first_n"], v["sustained_n"], v["within_n"]) == (4, 7, 6)
-    assert v["target"] == 1.16 and v["target_is"] == "1000-element FEM (linear modes)"
+    assert v["target"] == 1.16 and (v["target_source"], v["target_resolution"]) == ("fem_linear_modes", 1000)
+    assert fem_name(v["target_source"], v["target_resolution"]) == "1000-element FEM (linear modes)"
     assert v["gap_n5_pct"] == pytest.approx(100 * (t1[published.CONVERGED_N - 1] / 1.16 - 1))
     text = report.convergence_markdown(conv, verdict.reset_index(), linear)
     assert "first at N = 4 and stays below for every further N from N = 7" in text
@@ -154,8 +161,13 @@ def test_crossing_and_conclusion_verdicts():
                  "station_max_km": 30.0, "station_mean_km": -90.0, "station_amplitude_km": 115.0,
                  "counterweight_mass_t": 300.0})
     cat = pd.DataFrame(rows)
-    assert report.crossing_km(cat.iloc[-1]) == 30.0
-    out = {c["item"]: c["verdict"] for c in report.conclusions(cat, pd.DataFrame(), pd.DataFrame(), pd.DataFrame())}
+    assert verdicts.crossing_km(cat.iloc[-1]) == 30.0
+    items = verdicts.conclusions(cat, pd.DataFrame(), pd.DataFrame(), pd.DataFrame())
+    out = {c["item"]: c["verdict"] for c in items}
     assert out["1"] == "reproduced" and out["2"] == "partly"  # no consistent-preset rows: thesis trend only
     assert out["3"] == "partly" and out["3b"] == "not reproduced"
     assert out["4"] == "reproduced"  # upper / lower = 0.01
+    # the records carry numbers, the report words them (templates/conclusions.md)
+    assert all(isinstance(c["verdict"], str) and "evidence" not in c for c in items)
+    text = report.conclusions_markdown(items)
+    assert "crosses the start by 30.0 km" in text and "largest excursion to the other side" in text

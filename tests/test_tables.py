@@ -13,6 +13,7 @@ import pytest
 
 from sepipe.analysis import convergence as cv
 from sepipe.analysis import tables
+from sepipe.rendering.markdown import markdown
 
 
 def catalog(**columns) -> pd.DataFrame:
@@ -90,7 +91,7 @@ def test_design_table_matches_published_and_skips_absent_keys():
 
 def test_markdown_layout_numbers_and_nan():
     df = pd.DataFrame({"name": ["a|b", "c"], "n": [1, 20], "x": [4.53, math.nan], "y": [1234567.0, 1.5e-7]})
-    text = tables.markdown(df, "Table X.", ["a note"], digits=3)
+    text = markdown(df, "Table X.", ["a note"], digits=3)
     lines = text.splitlines()
     assert lines[0] == "**Table X.**" and lines[1] == ""
     header, rule, row1, row2 = lines[2:6]

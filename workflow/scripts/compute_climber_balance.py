@@ -4,6 +4,7 @@ import logging
 import numpy as np
 
 from sepipe.analysis import climber_balance
+from sepipe.rendering.report.plots import plot_climber_balance
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)
@@ -12,5 +13,5 @@ logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)
 df = climber_balance.balance_table(["constants=consistent", *sm.params.overrides, "model.method=fem",
                                    "model.n_elements=500"], np.arange(1000.0, 96001.0, 1000.0))
 df.to_csv(sm.output.csv, index=False)
-climber_balance.plot(df, sm.output.png)
+plot_climber_balance(df, sm.output.png)
 logging.info("%d positions", len(df))

@@ -5,7 +5,7 @@ from pathlib import Path
 import pandas as pd
 
 from sepipe.analysis import convergence as cv
-from sepipe.analysis.tables import markdown
+from sepipe.rendering.markdown import markdown
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)

@@ -10,6 +10,7 @@ from sepipe.physics.design import counterweight_mass
 from sepipe.physics.design import summary as design_summary
 from sepipe.physics.params import KM
 from sepipe.pipeline.parameters import to_params
+from sepipe.rendering.markdown import markdown
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)
@@ -33,6 +34,6 @@ for name, df in built.items():
     csv = Path(sm.output[f"{name}_csv"])
     csv.parent.mkdir(parents=True, exist_ok=True)
     df.to_csv(csv, index=False)
-    text = tables.markdown(df, f"{tables.CAPTIONS[name]} Preset: {preset}.", tables.NOTES[name])
+    text = markdown(df, f"{tables.CAPTIONS[name]} Preset: {preset}.", tables.NOTES[name])
     Path(sm.output[f"{name}_md"]).write_text(text)
     logging.info("%s: %d rows -> %s", name, len(df), csv)

@@ -13,7 +13,8 @@ import yaml
 from sepipe import compose
 from sepipe.pipeline.parameters import to_params
 from sepipe.pipeline.runner import member_label
-from sepipe.rendering import figures as plotting
+from sepipe.rendering.figures import FIGURES
+from sepipe.rendering.style import save
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)
@@ -25,7 +26,7 @@ params = to_params(compose([f"constants={preset}"]))
 outdir = Path(sm.params.outdir)
 
 for fig_id in sm.params.figures:
-    spec = plotting.FIGURES[fig_id]
+    spec = FIGURES[fig_id]
     if spec.case is None:
         fig = spec.draw(params, preset, spec.caption)
         source = "parameters"
@@ -35,5 +36,5 @@ for fig_id in sm.params.figures:
         path = runs[spec.case][label]  # KeyError if simulate_case did not write this member
         fig = spec.draw(xr.load_dataset(path, engine="netcdf4"), preset, spec.caption)
         source = str(path)
-    written = plotting.save(fig, outdir / f"fig_{fig_id}")
+    written = save(fig, outdir / f"fig_{fig_id}")
     logging.info("fig %s from %s -> %s", fig_id, source, ", ".join(map(str, written)))

@@ -10,6 +10,7 @@ station back to its climber-free equilibrium is
 
 with S the static station displacement (Newton solution of Q(q) = 0). Both derivatives are evaluated by
 one static solve each (the response is linear to 1e-6 relative for a 1000 kg climber). Units: km, kg.
+The figure of the table is :func:`sepipe.rendering.report.plots.plot_climber_balance`.
 """
 from __future__ import annotations
 
@@ -57,26 +58,3 @@ def balance_table(overrides: list[str], positions_km) -> pd.DataFrame:
                      "ratio_eq_4_5": float(counterweight_increment_ratio(pc, alt)),
                      "ratio_eq_4_6_printed": float(counterweight_increment_ratio(pc, alt, printed=True))})
     return pd.DataFrame(rows)
-
-
-def plot(df: pd.DataFrame, path) -> None:
-    """Fig. 4.13 extended: the three ratios against the climber's altitude, lower and upper ribbon."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(8, 4.5))
-    x = df["altitude_km"] / 1e3
-    ax.plot(x, df["ratio_elastic"], "k-", lw=2, label="elastic model: keeps the station in place (E1)")
-    ax.plot(x, df["ratio_eq_4_5"], "C0--", label="rigid balance, eq. 4.5 solved")
-    ax.plot(x, df["ratio_eq_4_6_printed"], "C3:", label="eq. 4.6 as printed")
-    ax.axhline(0, color="0.6", lw=0.8)
-    ax.set_xlabel("climber altitude (1000 km)")
-    ax.set_ylabel(r"$\Delta m_c / m_e$")
-    ax.set_title("Counterweight increment that balances a climber (thesis Fig. 4.13, extended)")
-    ax.grid(alpha=0.3)
-    ax.legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)

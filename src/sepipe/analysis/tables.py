@@ -1,8 +1,8 @@
 """Thesis Tables 4.1-4.4 and the design table: our numbers beside the published ones.
 
 Pure functions: run-catalog DataFrames (one row per run, columns of :mod:`sepipe.catalog`) in, tables out.
-Units are the thesis' (t, kg, km, h); ``deviation_pct`` is 100 (ours / thesis - 1). :func:`markdown` renders a
-table without ``tabulate`` (not a dependency of the project).
+Units are the thesis' (t, kg, km, h); ``deviation_pct`` is 100 (ours / thesis - 1). :data:`CAPTIONS` and
+:data:`NOTES` go with each table; :func:`sepipe.rendering.markdown.markdown` writes them as markdown.
 """
 from __future__ import annotations
 
@@ -196,43 +196,3 @@ def design_table(summary: Mapping[str, float]) -> pd.DataFrame:
     df = pd.DataFrame(rows)
     df["deviation_pct"] = deviation_pct(df["ours"], df["thesis"])
     return df
-
-
-def _format(value, digits: int) -> str:
-    if isinstance(value, (bool, np.bool_)):
-        return str(bool(value))
-    if isinstance(value, (int, np.integer)):
-        return str(int(value))
-    if isinstance(value, (float, np.floating)):
-        v = float(value)
-        if math.isnan(v):
-            return "n/a"
-        if v.is_integer() and abs(v) < 1e6:
-            return str(int(v))  # a count or a round published value: 50, 330, N = 14
-        if 1e-3 <= abs(v) < 1e6:
-            decimals = max(digits - 1 - int(math.floor(math.log10(abs(v)))), 0)
-            return f"{v:.{decimals}f}"
-        return f"{v:.{digits - 1}e}"
-    return str(value).replace("|", "\\|")
-
-
-def markdown(df: pd.DataFrame, caption: str = "", notes: list[str] | tuple[str, ...] = (),
-             digits: int = 4, pad: bool = True) -> str:
-    """GitHub pipe table of ``df`` (``digits`` significant digits, NaN as n/a; numbers right-aligned),
-    with an optional caption line above and note lines below. ``pad``: columns padded to one width (off for
-    tables of long text cells, which would otherwise pad every row to the longest)."""
-    cols = [str(c).replace("|", "\\|") for c in df.columns]
-    numeric = [pd.api.types.is_numeric_dtype(df[c]) for c in df.columns]
-    cells = [[_format(v, digits) for v in row] for row in df.itertuples(index=False)]
-    width = [max([len(c)] + [len(r[i]) for r in cells] + [3]) if pad else 3 for i, c in enumerate(cols)]
-
-    def line(items):
-        return "| " + " | ".join(s.rjust(w) if num else s.ljust(w)
-                                 for s, w, num in zip(items, width, numeric)) + " |"
-
-    rule = "| " + " | ".join(("-" * (w - 1) + ":") if num else "-" * w for w, num in zip(width, numeric)) + " |"
-    out = [f"**{caption}**", ""] if caption else []
-    out += [line(cols), rule] + [line(r) for r in cells]
-    if notes:
-        out += [""] + [f"- {n}" for n in notes]
-    return "\n".join(out) + "\n"
