@@ -18,18 +18,19 @@ from ..physics.params import HOUR, KM, Params
 from ..physics.statics import solve_equilibrium
 from .dataset import modes_dataset, run_dataset
 from .parameters import to_params
-from .schema import Initial, Method, Shape, UpperBasis
+from .schema import Basis, Initial, Method, Shape, UpperBasis
 from .validation import validate
 
 
 def build_model(cfg: DictConfig, params: Params | None = None) -> Model:
-    """The discretization selected by ``model.method``."""
+    """The discretization selected by ``model.method`` (and, for assumed modes, ``model.basis``)."""
     p = to_params(cfg) if params is None else params
     m = cfg.model
     if Method(m.method) is Method.fem:
         return fem.build(p, m.n_elements, n_xi=m.n_xi)
     upper_first = 1 if UpperBasis(m.upper_basis) is UpperBasis.lowest else m.n_modes + 1
-    return assumed_modes.build(p, m.n_modes, m.n_quad, n_xi=m.n_xi, upper_first=upper_first)
+    return assumed_modes.build(p, m.n_modes, m.n_quad, n_xi=m.n_xi, upper_first=upper_first,
+                               basis=Basis(m.basis).value)
 
 
 def design(cfg: DictConfig) -> dict:

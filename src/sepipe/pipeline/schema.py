@@ -25,6 +25,12 @@ class UpperBasis(str, Enum):
     printed_index = "printed_index"  # j = N+1..2N, section 3.3 read literally (reproduces the thesis)
 
 
+class Basis(str, Enum):
+    sine = "sine"  # sin((i - 1/2) pi xi), the thesis (eqs. 3.3-3.4)
+    legendre = "legendre"  # xi + integrated Legendre bubbles (sepipe.physics.bases; docs/derivation.md)
+    legendre_log = "legendre_log"  # the same polynomials in ln(r0), fastest convergence (same docs)
+
+
 class Initial(str, Enum):
     rest = "rest"  # q = 0, qdot = 0 (thesis 4.1)
     equilibrium = "equilibrium"  # q = q*, the static solution
@@ -83,6 +89,7 @@ class ModelConfig:
     n_xi: int = 41
     n_linear_modes: int = 6
     upper_basis: UpperBasis = UpperBasis.lowest  # assumed modes only
+    basis: Basis = Basis.sine  # assumed modes only: shape-function family of both segments
 
 
 @dataclass
