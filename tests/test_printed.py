@@ -10,7 +10,7 @@ import pytest
 
 import sepipe
 from sepipe.analysis import metrics
-from sepipe.forensics import transcription as printed
+from sepipe import forensics as printed
 from sepipe.physics import assumed_modes
 from sepipe.physics.modal import linear_modes
 from sepipe.physics.statics import solve_equilibrium

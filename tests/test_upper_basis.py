@@ -6,7 +6,7 @@ import pytest
 
 import sepipe
 from sepipe.analysis import published
-from sepipe.forensics import transcription as printed
+from sepipe import forensics as printed
 from sepipe.pipeline.parameters import to_params
 
 

@@ -1,7 +1,7 @@
 """Snakemake rule compute_printed_variant: the printed equations (literal upper index) vs the published tables."""
 from pathlib import Path
 
-from sepipe.forensics.transcription import forensic_table
+from sepipe.forensics import forensic_table
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 df = forensic_table()
