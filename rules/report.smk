@@ -1,7 +1,7 @@
 # Stage 5, report: sensitivity of the thesis baseline, the printed-equations variant, the climber balance and
 # the reproduction report report/REPRODUCTION.md (with the tables and figures behind it).
 REPORT_CASES = [c for c in ["station_mass", "counterweight_mass", "climber_mass", "station_offset",
-                             "convergence", "convergence_fem"] if c in CASES]
+                             "convergence", "convergence_legendre", "convergence_fem"] if c in CASES]
 REPORT_CONFIG = ["conf/config.yaml", "conf/constants/thesis.yaml", "conf/constants/consistent.yaml",
                  "conf/case/baseline.yaml", "conf/case/station_offset.yaml"]
 # Library code each rule calls (rules/common.smk globs each subpackage), so editing it reruns the rule.
@@ -10,6 +10,8 @@ SENSITIVITY_CODE = SIM_CODE + ANALYSIS_CODE
 PRINTED_CODE = SIM_CODE + ANALYSIS_CODE + FORENSICS_CODE
 # plot_figures' figures/{preset}/fig_4_XX.png, linked from the report
 REPORT_FIGURES = [f for f in FIGURE_FILES if f.endswith(".png")]
+# plot_convergence's figures/{preset}/convergence.png, shown in the convergence section
+REPORT_CONVERGENCE_FIGURES = expand("figures/{preset}/convergence.png", preset=PRESETS)
 
 
 rule compute_sensitivity:
@@ -68,6 +70,7 @@ rule make_report:
         printed=rules.compute_printed_variant.output[0],
         climber_balance=rules.compute_climber_balance.output.csv,
         figures=REPORT_FIGURES,
+        convergence_figures=REPORT_CONVERGENCE_FIGURES,
     output:
         report="report/REPRODUCTION.md",
         fig_station_mass="report/figures/station_mass.png",

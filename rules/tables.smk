@@ -1,5 +1,5 @@
 # Stage 3, tables: the thesis' Tables 4.1-4.4 and the design table per preset, and the convergence study
-# (assumed modes in N against FEM) -> data/tables/{preset}/.
+# (both bases in N against FEM) -> data/tables/{preset}/.
 
 
 def case_metrics(case):
@@ -29,6 +29,7 @@ rule compute_convergence:
         CONSTANTS,
         "conf/case/convergence_fem.yaml",
         convergence=case_metrics("convergence"),
+        convergence_legendre=case_metrics("convergence_legendre"),
         convergence_fem=case_metrics("convergence_fem"),
         code=ANALYSIS_CODE + RENDERING_CODE + SIM_CODE,  # the FEM reference modes use the core
     output:

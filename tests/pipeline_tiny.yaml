@@ -2,11 +2,12 @@
 # The sweeps keep the members the figures need (m_s = 50 and 500 t, all counterweights and climbers);
 # climber_position feeds no table or figure and is left out.
 presets: [thesis, consistent]
-cases: [baseline, station_mass, counterweight_mass, climber_mass, station_offset, convergence, convergence_fem]
+cases: [baseline, station_mass, counterweight_mass, climber_mass, station_offset, convergence, convergence_legendre, convergence_fem]
 overrides: [model.n_modes=2, sim.duration_h=2, sim.output_step_min=5]
 sweep_values:
   station_mass: [50.0, 200.0, 500.0]
   convergence: [1, 2, 3]
+  convergence_legendre: [1, 2, 3]
   convergence_fem: [25, 50]
 analysis:
   convergence:

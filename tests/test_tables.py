@@ -116,14 +116,19 @@ def test_relative_change_and_converged_n():
     fem["n_modes"], fem["n_elements"] = 5, 200
     modes = pd.DataFrame({"n_elements": [500, 3000], "first_mode_period_h": [5.6099, 5.61]})
     table = cv.convergence_table(am, fem, modes)
-    sources = ["assumed_modes_simulated"] * 6 + ["fem_simulated"] + ["fem_linear_modes"] * 2
+    sources = ["assumed_modes_simulated"] * 6 + ["fem_simulated"] + ["fem_linear_modes"] * 2 + ["fem_extrapolated"]
     assert table["source"].tolist() == sources
+    # Richardson from 500 and 3000 elements (h^2): 5.61 + (5.61 - 5.6099) / (6^2 - 1), the reference of T_1
+    ext = table[table["source"] == "fem_extrapolated"].iloc[0]
+    assert ext["first_mode_period_h"] == pytest.approx(5.61 + 0.0001 / 35, rel=1e-12)
+    assert ext["resolution"] == 3000
     assert table["station_amplitude_km"].isna().all()  # at rest: no amplitude, no period
     s = cv.converged_n(table).set_index("quantity")
     assert s.loc["first_mode_period_h", "first_n"] == 3
     assert s.loc["first_mode_period_h", "sustained_n"] == 5
     assert math.isnan(s.loc["first_mode_period_h", "within_n"])  # N = 6 is still 0.11 % below 5.61
-    assert s.loc["first_mode_period_h", "gap_at_max_n_pct"] == pytest.approx(100 * (5.6039 / 5.61 - 1))
+    ref = 5.61 + 0.0001 / 35
+    assert s.loc["first_mode_period_h", "gap_at_max_n_pct"] == pytest.approx(100 * (5.6039 / ref - 1))
     assert math.isnan(s.loc["station_amplitude_km", "first_n"])
     assert cv.mode_lock_note(table) is None
 

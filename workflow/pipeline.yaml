@@ -7,7 +7,7 @@ presets: [thesis, consistent, thesis_printed]
 # presets drawn in the design figures (area, tension, counterweight vs length): those with own constants
 design_presets: [thesis, consistent]
 cases: [baseline, station_mass, counterweight_mass, climber_mass, climber_position, station_offset,
-        convergence, convergence_fem]
+        convergence, convergence_legendre, convergence_fem]
 # Hydra overrides appended to every simulation (empty for the full reproduction)
 overrides: []
 # case -> the sweep values to run, a subset of the case's sweep.values (empty: every member)
@@ -15,8 +15,9 @@ sweep_values: {}
 # parameters of the analysis rules
 analysis:
   convergence:
-    # FEM meshes (elements per ribbon segment) whose linear modes are the convergence study's reference
-    fem_modes_elements: [500, 3000]
+    # FEM meshes (elements per ribbon segment) whose linear modes are the convergence study's reference;
+    # the two finest are Richardson-extrapolated (linear FEM: error ~ h^2)
+    fem_modes_elements: [3000, 6000]
     # "converged": the change from N-1 to N stays below this (percent)
     tol_pct: 0.1
   climber_balance:

@@ -46,7 +46,7 @@ properties:
             type: array
             items: {type: integer, minimum: 2}
             minItems: 1
-            default: [500, 3000]
+            default: [3000, 6000]
           tol_pct:
             description: convergence threshold on the change from N-1 to N (percent)
             type: number

@@ -115,18 +115,20 @@ def thesis_tables(cat: pd.DataFrame) -> pd.DataFrame:
 # ------------------------------------------------------------------------------------------- convergence
 def convergence_table(cat: pd.DataFrame, linear: pd.DataFrame) -> pd.DataFrame:
     """:func:`sepipe.analysis.convergence.convergence_table` of each preset (column ``preset``): the
-    assumed-modes runs over N (case ``convergence``), the FEM runs over elements (``convergence_fem``) and the
-    FEM linear modes of ``linear`` (m_s = 200 t, as in both cases)."""
+    assumed-modes runs over N of the sine basis (case ``convergence``) and of the Legendre basis
+    (``convergence_legendre``), the FEM runs over elements (``convergence_fem``) and the FEM linear modes of
+    ``linear`` (m_s = 200 t, as in the cases)."""
     parts = []
     for preset in PRESETS:
         runs = cat[cat["preset"] == preset]
         am, fem = runs[runs["case"] == "convergence"], runs[runs["case"] == "convergence_fem"]
+        legendre = runs[runs["case"] == "convergence_legendre"]
         if am.empty:
             continue
         lin = linear[(linear["preset"] == preset) & (linear["method"] == "fem")
                      & np.isclose(linear["station_mass_t"], 200.0)]
         modes = pd.DataFrame({"n_elements": lin["n"].astype(int), "first_mode_period_h": lin["first_mode_period_h"]})
-        t = cv.convergence_table(am, fem, modes)
+        t = cv.convergence_table(am, fem, modes, legendre_runs=legendre)
         t.insert(0, "preset", preset)
         t["resolution"] = t["resolution"].astype(int)
         parts.append(t)
@@ -140,13 +142,14 @@ def convergence_verdict(conv: pd.DataFrame) -> pd.DataFrame:
     (:func:`sepipe.analysis.convergence.mode_lock_note`, on the station period only). Quantities without motion
     (the station at rest) are left out."""
     rows = []
-    for preset in PRESETS:
+    for preset, basis in [(p, b) for p in PRESETS for b in cv.SIMULATED]:
         t = conv[conv["preset"] == preset] if not conv.empty else conv
-        if t.empty:
+        source = cv.SIMULATED[basis]
+        if t.empty or not (t["source"] == source).any():
             continue
-        am = t[t["source"] == "assumed_modes_simulated"]
-        note = cv.mode_lock_note(t)
-        for _, r in cv.converged_n(t, CONVERGED_PCT).iterrows():
+        am = t[t["source"] == source]
+        note = cv.mode_lock_note(t, source)
+        for _, r in cv.converged_n(t, CONVERGED_PCT, source).iterrows():
             q = r["quantity"]
             if np.isnan(r["first_n"]) and np.isnan(r["gap_at_max_n_pct"]):
                 continue  # no motion to converge
@@ -154,7 +157,7 @@ def convergence_verdict(conv: pd.DataFrame) -> pd.DataFrame:
             n5 = am.loc[am["resolution"] == pub.CONVERGED_N, f"gap_{q}_pct"]
             if q == "station_period_h" and note:  # FEM's fit took the other mode: no meaningful gap
                 n5 = n5.iloc[:0]
-            rows.append({"preset": preset, **r.to_dict(),
+            rows.append({"preset": preset, "basis": basis, **r.to_dict(),
                          "target": float(ref[q]) if ref is not None else math.nan,
                          "target_source": ref["source"] if ref is not None else None,
                          "target_resolution": float(ref["resolution"]) if ref is not None else math.nan,

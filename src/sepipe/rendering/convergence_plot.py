@@ -1,27 +1,35 @@
-"""The convergence figure: assumed modes over N against the FEM reference (:mod:`sepipe.analysis.convergence`).
+"""The convergence figure: both assumed-modes bases over N against the FEM (:mod:`sepipe.analysis.convergence`).
 
 One function, two layouts of the same table (:func:`sepipe.analysis.convergence.convergence_table`, with a
 ``preset`` column for the report's form, :func:`sepipe.analysis.verdicts.convergence_table`):
 
-* the pipeline's figure of one preset (rule ``plot_convergence``, ``figures/{preset}/convergence.png``): first
-  linear period and station amplitude over N with every FEM series' finest value, and the change from N-1 to N;
-* the report's summary (``compact=True``, ``report/figures/convergence.png``): the first linear period over N of
-  every preset against its finest FEM reference, the thesis' N = 5 marked.
+* the pipeline's figure of one preset (rule ``plot_convergence``, ``figures/{preset}/convergence.png``): the
+  relative error of the first three linear periods and of the station amplitude over N, log axis, for each
+  basis and for the FEM with as many elements per segment;
+* the report's summary (``compact=True``, ``report/figures/convergence.png``): the first period's relative
+  error over N of both bases' simulated runs for every preset, the thesis' N = 5 marked.
 """
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
+from matplotlib.ticker import MaxNLocator
 
 from ..analysis import convergence as cv
 from ..analysis import published as pub
-from .labels import fem_name
-from .style import column, figure
+from .labels import SOURCE_NAMES, fem_name
+from .style import figure
 
 __all__ = ["convergence_figure"]
 
-AM = "assumed_modes_simulated"
-_QUANTITIES = (("first_mode_period_h", "first linear period (h)"),
-               ("station_amplitude_km", "station amplitude A_s (km)"))
+_PANELS = (("first_mode_period_h", "first period T_1"), ("second_mode_period_h", "second period T_2"),
+           ("third_mode_period_h", "third period T_3"), ("station_amplitude_km", "station amplitude A_s (24 h)"))
+_SERIES = {  # quantity kind -> (source, line style) drawn in its panel
+    "period": [(cv.linear_source("sine"), "o-"), (cv.linear_source("legendre"), "s-"),
+               (cv.linear_source("legendre_log"), "^-"), ("fem_linear_modes", "k.:")],
+    "amplitude": [(cv.SIMULATED["sine"], "o-"), (cv.SIMULATED["legendre"], "s-")],
+}
+_FLOOR = 1e-12  # relative errors below this (round-off of the reference) are drawn at it
 
 
 def convergence_figure(table: pd.DataFrame, preset: str | None = None, *, compact: bool = False,
@@ -32,13 +40,13 @@ def convergence_figure(table: pd.DataFrame, preset: str | None = None, *, compac
     ----------
     table : pandas.DataFrame
         Rows of :func:`sepipe.analysis.convergence.convergence_table` (columns ``source``, ``resolution``, the
-        quantities and their ``change_*_pct``); for ``compact`` also ``preset``.
+        quantities and their ``gap_*_pct``); for ``compact`` also ``preset``.
     preset : str, optional
         The preset named in the title (full layout).
     compact : bool
-        The report's one-panel summary of every preset of ``presets`` instead of the three-panel figure.
+        The report's one-panel summary of every preset of ``presets`` instead of the four-panel figure.
     presets : sequence of str
-        Presets drawn by the compact layout, in this order: the first with circles, the second with triangles.
+        Presets drawn by the compact layout.
 
     Returns
     -------
@@ -47,54 +55,57 @@ def convergence_figure(table: pd.DataFrame, preset: str | None = None, *, compac
     return _summary(table, presets) if compact else _full(table, preset)
 
 
+def _error(rows: pd.DataFrame, q: str) -> tuple[np.ndarray, np.ndarray]:
+    """(N, |relative error|) of ``rows`` in ``q`` against the table's FEM reference, NaN rows dropped."""
+    rows = rows[rows[f"gap_{q}_pct"].notna() & (rows["resolution"] <= 20)]
+    return rows["resolution"].to_numpy(float), np.maximum(np.abs(rows[f"gap_{q}_pct"].to_numpy(float)) / 100, _FLOOR)
+
+
+def _axis(ax, ylabel: str) -> None:
+    ax.set_yscale("log")
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    ax.axvline(pub.CONVERGED_N, color="0.5", lw=0.6)
+    ax.set_ylabel(ylabel)
+    ax.grid(True, which="major", alpha=0.3)
+
+
 def _full(table: pd.DataFrame, preset: str | None):
-    """First period, station amplitude and their change vs N-1 for the assumed modes, FEM as reference."""
-    fig, axes = column(3, height=2.8)
-    am = table[table["source"] == AM]
-    fe = table[table["source"] == "fem_simulated"]
-    fm = table[table["source"] == "fem_linear_modes"]
-    for ax, (q, label) in zip(axes[:2], _QUANTITIES):
-        ax.plot(am["resolution"], am[q], "o-", ms=3, lw=1.0, label="assumed modes (simulated)")
-        for sub, style, name in ((fe, ":", "FEM simulated"), (fm, "--", "FEM linear modes")):
-            sub = sub[sub[q].notna()]
-            if len(sub):
-                last = sub.iloc[-1]
-                ax.axhline(last[q], ls=style, color="k", lw=0.8,
-                           label=f"{name}, {int(last['resolution'])} elements: {last[q]:.4g}")
-        ax.set_ylabel(label)
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=7)
-    ax = axes[2]
-    for q, label in (*_QUANTITIES, ("station_period_h", "station period T_s")):
-        ch = am[f"change_{q}_pct"]
-        if ch.notna().any():
-            ax.semilogy(am["resolution"], ch, "o-", ms=3, lw=1.0, label=label)
-    ax.axhline(cv.TOL_PCT, color="k", ls="--", lw=0.8, label=f"{cv.TOL_PCT:g} %")
-    ax.set_ylabel("change vs N-1 (%)")
-    ax.set_xlabel("N, assumed modes per ribbon segment")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
+    """Relative error of T_1, T_2, T_3 and A_s over N (= elements per segment for the FEM)."""
+    fig, axes = figure(2, 2, figsize=(9.0, 6.4))
+    for ax, (q, label) in zip(axes.ravel(), _PANELS):
+        kind = "amplitude" if q == "station_amplitude_km" else "period"
+        drawn = 0
+        for source, style in _SERIES[kind]:
+            n, err = _error(table[table["source"] == source], q)
+            if n.size:
+                ax.plot(n, err, style, ms=3, lw=1.0, label=SOURCE_NAMES[source])
+                drawn += 1
+        ref = cv.reference_row(table, q)
+        _axis(ax, f"|relative error| of {label}")
+        ax.set_xlim(0.5, 20.5)
+        ax.set_title(f"reference: {fem_name(None if ref is None else ref['source'], 0 if ref is None else ref['resolution'])}",
+                     fontsize=8)
+        if drawn:
+            ax.legend(fontsize=7, loc="lower left")
+        else:
+            ax.text(0.5, 0.5, "no motion (the station is at rest)", ha="center", transform=ax.transAxes, fontsize=8)
+    for ax in axes[1]:
+        ax.set_xlabel("N, functions (FEM: elements) per ribbon segment")
     fig.suptitle(f"Convergence in N, m_s = 200 t from rest ({preset} preset); "
                  f"thesis 4.1: converges by N = {pub.CONVERGED_N}", fontsize=9.5)
     return fig
 
 
 def _summary(conv: pd.DataFrame, presets):
-    """First linear period vs N (assumed modes) with the finest FEM reference of each preset."""
-    fig, ax = figure(figsize=(5.5, 3.4))
-    for preset, marker in zip(presets, ("o-", "^-")):
+    """Relative error of the first period over N, both bases, every preset."""
+    fig, ax = figure(figsize=(5.5, 3.6))
+    for preset, marker in zip(presets, ("-", "--", ":", "-.")):
         t = conv[conv["preset"] == preset] if not conv.empty else conv
-        if t.empty:
-            continue
-        c = t[t["source"] == AM]
-        ax.plot(c["resolution"], c["first_mode_period_h"], marker, ms=3, label=f"assumed modes, {preset}")
-        r = cv.reference_row(t, "first_mode_period_h")
-        if r is not None:
-            ax.axhline(r["first_mode_period_h"], ls="--", lw=0.8,
-                       label=f"{fem_name(r['source'], r['resolution'])}, {preset}")
-    ax.axvline(pub.CONVERGED_N, color="k", lw=0.5)
-    ax.set_xlabel("N (modes per ribbon segment)")
-    ax.set_ylabel("first linear period T_1 (h)")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
+        for source, symbol in ((cv.SIMULATED["sine"], "o"), (cv.SIMULATED["legendre"], "s")):
+            n, err = _error(t[t["source"] == source], "first_mode_period_h")
+            if n.size:
+                ax.plot(n, err, symbol + marker, ms=3, lw=0.9, label=f"{SOURCE_NAMES[source]}, {preset}")
+    _axis(ax, "|relative error| of T_1")
+    ax.set_xlabel("N (functions per ribbon segment)")
+    ax.legend(fontsize=6.5)
     return fig

@@ -19,11 +19,11 @@ T = "convergence"
 
 def _verdict_table(verdict: pd.DataFrame) -> str:
     tol = f"{CONVERGED_PCT:g} %"
-    rows = [[v["preset"], CONVERGENCE_QUANTITIES[v["quantity"]], fmt(v["first_n"], "{:g}"),
+    rows = [[v["preset"], v["basis"], CONVERGENCE_QUANTITIES[v["quantity"]], fmt(v["first_n"], "{:g}"),
              fmt(v["sustained_n"], "{:g}"), fmt(v["within_n"], "{:g}"),
              f"{fem_name(v['target_source'], v['target_resolution'])}: {fmt(v['target'], '{:.4f}')}",
              fmt(v["gap_n5_pct"], "{:+.2f}"), fmt(v["gap_at_max_n_pct"], "{:+.2f}")] for _, v in verdict.iterrows()]
-    return md_table(["preset", "quantity", f"N: first change < {tol}", f"N: every further change < {tol}",
+    return md_table(["preset", "basis", "quantity", f"N: first change < {tol}", f"N: every further change < {tol}",
                      f"N: within {tol} of FEM from here on", "FEM reference", f"N = {pub.CONVERGED_N} vs FEM %",
                      "N_max vs FEM %"], rows)
 
@@ -40,6 +40,19 @@ def _verdict_text(v, linear: pd.DataFrame) -> str:
               if len(fem) > 1 else np.nan}
     within = fill(T, "within" if np.isfinite(v["within_n"]) else "within.never", **fields)
     return fill(T, "verdict", **fields, within=within)
+
+
+def _legendre_text(verdict: pd.DataFrame) -> str:
+    """The verdict paragraph for the Legendre basis (thesis preset: first period and station amplitude)."""
+    v = verdict[(verdict["preset"] == "thesis") & (verdict["basis"] == "legendre")] if not verdict.empty else verdict
+    rows = {r["quantity"]: r for _, r in v.iterrows()}
+    if "first_mode_period_h" not in rows:
+        return fill(T, "legendre.not_run")
+    t1, a = rows["first_mode_period_h"], rows.get("station_amplitude_km")
+    return fill(T, "legendre", tol_pct=CONVERGED_PCT, converged_n=pub.CONVERGED_N,
+                t1_gap_n5_pct=t1["gap_n5_pct"], t1_within_n=t1["within_n"], t1_gap_max_pct=t1["gap_at_max_n_pct"],
+                a_gap_n5_pct=np.nan if a is None else a["gap_n5_pct"],
+                a_within_n=np.nan if a is None else a["within_n"], max_n=t1["max_n"])
 
 
 def _runs_table(c: pd.DataFrame) -> str:
@@ -70,11 +83,13 @@ def convergence_markdown(conv: pd.DataFrame, verdict: pd.DataFrame, linear: pd.D
     out = [_verdict_table(verdict)]
     notes = [f"- {v['preset']}: {v['note']}" for _, v in verdict.iterrows() if v["note"]]
     out.append(fill(T, "definitions") + ("\n\n" + "\n".join(notes) if notes else ""))
-    t = verdict[(verdict["preset"] == "thesis") & (verdict["quantity"] == "first_mode_period_h")] \
-        if not verdict.empty else verdict
+    thesis = verdict[(verdict["preset"] == "thesis") & (verdict["basis"] == "sine")] if not verdict.empty \
+        else verdict
+    t = thesis[thesis["quantity"] == "first_mode_period_h"] if len(thesis) else thesis
     lin = linear[np.isclose(linear["station_mass_t"], 200.0) & (linear["preset"] == "thesis")]
     if len(t) and len(lin):
         out.append(_verdict_text(t.iloc[0], lin))
+    out.append(_legendre_text(verdict))
     if not conv.empty:
         for preset in PRESETS:
             c = conv[conv["preset"] == preset]
