@@ -22,7 +22,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from ..pipeline.api import modes
 from ..pipeline.compose import compose
-from .tables import at_rest
+from .tables import at_rest, deviation_pct
 
 QUANTITIES = ("first_mode_period_h", "station_period_h", "station_amplitude_km")  # of the simulated runs
 PERIODS = ("first_mode_period_h", "second_mode_period_h", "third_mode_period_h")  # of the linear modes
@@ -134,8 +134,7 @@ def convergence_table(am_runs: pd.DataFrame, fem_runs: pd.DataFrame, fem_modes: 
              *[f"change_{q}_pct" for q in ALL_QUANTITIES]]]
     ref = reference(df)
     for q in ALL_QUANTITIES:
-        with np.errstate(divide="ignore", invalid="ignore"):
-            df[f"gap_{q}_pct"] = 100.0 * (df[q] / ref[q] - 1.0)
+        df[f"gap_{q}_pct"] = deviation_pct(df[q], ref[q])
     return df
 
 

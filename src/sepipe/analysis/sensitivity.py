@@ -30,7 +30,7 @@ from ..pipeline.compose import compose
 from ..pipeline.parameters import to_params
 from . import published
 from .metrics import run_metrics
-from .tables import unless_at_rest
+from .tables import deviation_pct, unless_at_rest
 
 BASELINE = ["constants=thesis", "case=baseline"]
 
@@ -133,7 +133,7 @@ def sensitivity_table(items=None, base=None, extra=()) -> pd.DataFrame:
     ref = df.loc[df["reference"]]
     for col, name in (("station_amplitude_km", "amplitude_change_pct"), ("station_period_h", "period_change_pct"),
                       ("first_mode_period_h", "first_mode_change_pct")):
-        df[name] = 100.0 * (df[col].values / ref[col].values - 1.0)
+        df[name] = deviation_pct(df[col].values, ref[col].values)
     df["equilibrium_change_km"] = df["station_equilibrium_km"].values - ref["station_equilibrium_km"].values
     return df.reset_index(drop=True)
 
@@ -188,7 +188,7 @@ def first_period_h(cfg) -> float:
     return float(linear_modes(model, eq.q, 3).period[0] / 3600.0)
 
 
-def linear_periods(presets=("thesis", "consistent"), station_masses=(200.0, 0.0), n_modes=(5, 20, 40),
+def linear_periods(presets=("thesis", "consistent", "earth"), station_masses=(200.0, 0.0), n_modes=(5, 20, 40),
                    n_elements=(500, 3000)) -> pd.DataFrame:
     """First linear period (h) by assumed modes (N) and linear FEM (elements) for each preset and m_s."""
     rows = []
@@ -282,12 +282,13 @@ def design_checks(preset: str, n_elements: int = 500, n_modes: int = 20) -> list
     ]
     out = []
     for q, pub, ours, unit, note in rows:
-        dev = 100.0 * (ours / pub - 1.0) if pub and np.isfinite(pub) else float("nan")
+        dev = float(deviation_pct(ours, pub)) if pub and np.isfinite(pub) else float("nan")
         out.append({"preset": preset, "quantity": q, "published": pub, "ours": float(ours), "unit": unit,
                     "deviation_pct": dev, "note": note})
     return out
 
 
-def design_table(presets=("thesis", "consistent"), n_elements: int = 500, n_modes: int = 20) -> pd.DataFrame:
-    """:func:`design_checks` of every preset as one DataFrame."""
+def design_table(presets=("thesis", "consistent", "earth"), n_elements: int = 500, n_modes: int = 20) -> pd.DataFrame:
+    """:func:`design_checks` of every preset as one DataFrame (``earth``: the consistent derivation with the
+    sidereal day, beside ``consistent``)."""
     return pd.DataFrame([r for pr in presets for r in design_checks(pr, n_elements, n_modes)])

@@ -29,10 +29,10 @@ DESIGN_TEXT_QUANTITIES = ("counterweight_144000_km_t", "length_for_50t_km", "len
                           "uniform_cable_length_km", "first_period_no_station_fem_h", "first_period_no_station_am_h")
 
 
-def _by_preset(g: pd.DataFrame, ours: str, deviation: str) -> list[str]:
+def _by_preset(g: pd.DataFrame, ours: str, deviation: str, presets=PRESETS) -> list[str]:
     """Our value and deviation of each preset (``—`` where the preset has no row)."""
     cells = []
-    for preset in PRESETS:
+    for preset in presets:
         r = g[g["preset"] == preset]
         cells += [fmt(r["ours"].iloc[0], ours), fmt(r["deviation_pct"].iloc[0], deviation)] if len(r) \
             else [NOT_APPLICABLE, NOT_APPLICABLE]
@@ -78,14 +78,15 @@ def design_markdown(design: pd.DataFrame) -> str:
         The table and the text below it.
     """
     rows = []
+    presets = [*PRESETS, *(["earth"] if (design["preset"] == "earth").any() else [])]
     for q, name in DESIGN_NAMES.items():
         g = design[design["quantity"] == q]
         if g.empty:
             continue
         rows.append([name, fmt(g["published"].iloc[0], "{:g}"), g["unit"].iloc[0],
-                     *_by_preset(g, "{:.5g}", "{:+.2f}"), g["note"].iloc[0]])
-    table = md_table(["quantity", "published", "unit", "thesis preset", "dev. %", "consistent preset", "dev. %",
-                      "how"], rows)
+                     *_by_preset(g, "{:.5g}", "{:+.2f}", presets), g["note"].iloc[0]])
+    table = md_table(["quantity", "published", "unit",
+                      *[h for pr in presets for h in (f"{pr} preset", "dev. %")], "how"], rows)
     numbers = {q: design_value(design, "consistent", q) for q in DESIGN_TEXT_QUANTITIES}
     text = fill(T, "design", **numbers, first_period_no_station_published_h=pub.FIRST_PERIOD_NO_STATION_H)
     return table + "\n\n" + text
