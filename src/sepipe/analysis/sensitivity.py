@@ -253,6 +253,10 @@ def design_checks(preset: str, n_elements: int = 500, n_modes: int = 20) -> list
         ("first_period_no_station_fem_h", published.FIRST_PERIOD_NO_STATION_H,
          first_period_h(compose(no_station + ["model.method=fem", f"model.n_elements={n_elements}"])), "h",
          f"FEM {n_elements} elements"),
+        ("first_period_station_200t_fem_h", published.TABLE_4_1_PERIOD_H[200.0],
+         first_period_h(compose([f"constants={preset}", "case=baseline", "station.mass_t=200", "model.method=fem",
+                                 f"model.n_elements={n_elements}"])), "h",
+         f"m_s = 200 t, FEM {n_elements} elements (published: Table 4.1)"),
     ]
     # eq. 4.6: the rigid-body counterweight increment for a 1000 kg climber at d_e = 20000 km. d_e
     # (climber.position_km) is the unstretched material coordinate; the model puts the climber at radius

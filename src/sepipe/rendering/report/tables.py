@@ -23,6 +23,7 @@ DESIGN_NAMES = {
     "uniform_cable_length_km": "balance length, uniform cable, no counterweight",
     "first_period_no_station_am_h": "first period, no station (assumed modes)",
     "first_period_no_station_fem_h": "first period, no station (FEM)",
+    "first_period_station_200t_fem_h": "first period, m_s = 200 t (FEM)",
 }
 # quantities of the design text (templates/tables.md, block "design"), consistent preset
 DESIGN_TEXT_QUANTITIES = ("counterweight_144000_km_t", "length_for_50t_km", "length_for_1t_km",
