@@ -27,15 +27,15 @@ CAPTIONS = {
     "table_4_4": "Table 4.4: Summary of the Results for the Oscillation of Space Station and Counterweight.",
     "design": "Design numbers of chapter 2 (sections 2.2.1-2.2.4).",
 }
-_A = "A_s: half peak-to-peak of the station displacement u_1H over the run."
-_T = ("T_s_h: period of the best-fit sinusoid of u_1H over the run (sepipe.metrics.dominant_period);"
+NOTE_STATION_AMPLITUDE = "A_s: half peak-to-peak of the station displacement u_1H over the run."
+NOTE_DOMINANT_PERIOD = ("T_s_h: period of the best-fit sinusoid of u_1H over the run (sepipe.metrics.dominant_period);"
       f" n/a where the station is at rest (A_s < {NOISE_KM:g} km).")
-_T1 = "first_mode_period_h: first linear mode about the static equilibrium."
+NOTE_LINEAR_PERIOD = "first_mode_period_h: first linear mode about the static equilibrium."
 NOTES = {
-    "table_4_1": [_T, _T1],
-    "table_4_2": [_A],
-    "table_4_3": [_A],
-    "table_4_4": [_T, _T1, _A, "A_c: half peak-to-peak of the counterweight displacement U_c.",
+    "table_4_1": [NOTE_DOMINANT_PERIOD, NOTE_LINEAR_PERIOD],
+    "table_4_2": [NOTE_STATION_AMPLITUDE],
+    "table_4_3": [NOTE_STATION_AMPLITUDE],
+    "table_4_4": [NOTE_DOMINANT_PERIOD, NOTE_LINEAR_PERIOD, NOTE_STATION_AMPLITUDE, "A_c: half peak-to-peak of the counterweight displacement U_c.",
                   "m_c_t: the counterweight simulated (thesis preset: 330 t printed x scale; consistent preset: "
                   "eq. 2.13 x scale)."],
     "design": ["counterweight_mass_t: the mass simulated; counterweight_mass_eq_2_13_t: eq. 2.13 for the "

@@ -33,8 +33,8 @@ def report(hypotheses: list[Hypothesis] | None = None, search: bool = True) -> s
     """Measure the hypotheses and return the markdown tables of docs/printed_equations.md."""
     t0 = time.time()
     base = thesis_params()
-    H = default_hypotheses() if hypotheses is None else hypotheses
-    res = [measure(h, base) for h in H]
+    hyps = default_hypotheses() if hypotheses is None else hypotheses
+    res = [measure(h, base) for h in hyps]
     by_label = {r["hypothesis"].label: r for r in res}
     f = frozenset
 
