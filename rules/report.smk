@@ -54,6 +54,7 @@ rule compute_climber_balance:
         "logs/compute_climber_balance.log",
     params:
         overrides=OVERRIDES,
+        balance=ANALYSIS["climber_balance"],  # workflow/pipeline.yaml: preset, FEM mesh, positions
     script:
         "../workflow/scripts/compute_climber_balance.py"
 
