@@ -10,7 +10,7 @@ import time
 
 from ..analysis import published
 from ..physics.params import TONNE
-from ..rendering.markdown import fmt
+from ..rendering.markdown import fmt, md_table
 from .dynamics import station_equilibrium_km
 from .hypotheses import (CLIMBER_100, LIT, Hypothesis, _published, _run_case, best_time_scale, default_hypotheses,
                          measure, offset_fit, subset_search, thesis_params)
@@ -18,15 +18,8 @@ from .switches import TYPOS
 
 
 def _f(x, spec="{:.2f}") -> str:
-    """A number of the report's cells (``—`` for None or NaN)."""
+    """A number of the report's cells (``—`` for None or NaN): :func:`sepipe.rendering.markdown.fmt`."""
     return fmt(x, spec)
-
-
-def _table(headers, rows) -> str:
-    """Unpadded pipe table with a ``|---|`` rule: the layout of docs/printed_equations.md (not md_table's)."""
-    lines = ["| " + " | ".join(headers) + " |", "|" + "|".join("---" for _ in headers) + "|"]
-    lines += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
-    return "\n".join(lines)
 
 
 def report(hypotheses: list[Hypothesis] | None = None, search: bool = True) -> str:
@@ -56,7 +49,7 @@ def report(hypotheses: list[Hypothesis] | None = None, search: bool = True) -> s
 
     Tp, Ap, _, _ = _published()
     cw = published.COUNTERWEIGHT_ROWS
-    out = ["### Scores (deviation from the published numbers; smaller is better)\n", _table(
+    out = ["### Scores (deviation from the published numbers; smaller is better)\n", md_table(
         ["hypothesis", "group", "status", "T_s 4.1 RMS % (dominant)", "T_s 4.1 RMS % (crossings)",
          "T_1 linear RMS %", "A_s 4.2 RMS km", "T_s 4.4 cw RMS %", "A_s 4.4 cw RMS %"],
         [[r["hypothesis"].label, r["hypothesis"].group, r["status"], _f(r["dT"], "{:.1f}"), _f(r["dTc"], "{:.1f}"),
@@ -67,11 +60,11 @@ def report(hypotheses: list[Hypothesis] | None = None, search: bool = True) -> s
                "Table 4.4 counterweight rows at m_s = 200 t\n")
     rows = [["**published**"] + [_f(x) for x in Tp] + [_f(v[0]) for v in cw.values()]]
     rows += [[r["hypothesis"].label] + [_f(x) for x in r["T"]] + [_f(x) for x in r["cw_T"]] for r in res]
-    out.append(_table(["hypothesis"] + ms_hdr + cw_hdr, rows))
+    out.append(md_table(["hypothesis"] + ms_hdr + cw_hdr, rows))
     out.append("\n### T_s (h) from mean-level crossings, and first linear period T_1 (h) about the static solution\n")
     rows = [["**published**"] + [_f(x) for x in Tp] + [_f(x) for x in Tp]]
     rows += [[r["hypothesis"].label] + [_f(x) for x in r["Tc"]] + [_f(x) for x in r["T1"]] for r in res]
-    out.append(_table(["hypothesis"] + [f"cross. {h}" for h in ms_hdr] + [f"T_1 {h}" for h in ms_hdr], rows))
+    out.append(md_table(["hypothesis"] + [f"cross. {h}" for h in ms_hdr] + [f"T_1 {h}" for h in ms_hdr], rows))
     out.append("\n### A_s (km, half peak-to-peak of the station displacement); A_c and upper-ribbon amplitude "
                "at 50 t; Table 4.4 counterweight rows at m_s = 200 t\n")
     Acp = list(published.TABLE_4_4_CW_AMPLITUDE_KM.values())
@@ -79,7 +72,7 @@ def report(hypotheses: list[Hypothesis] | None = None, search: bool = True) -> s
             + [_f(v[1], "{:.1f}") for v in cw.values()]]
     rows += [[r["hypothesis"].label] + [_f(x) for x in r["A"]] + [_f(r["Ac"][0]), _f(r["Aup50"], "{:.3f}")]
              + [_f(x, "{:.1f}") for x in r["cw_A"]] for r in res]
-    out.append(_table(["hypothesis"] + ms_hdr + ["A_c 50 t", "A_up 50 t"] + cw_hdr, rows))
+    out.append(md_table(["hypothesis"] + ms_hdr + ["A_c 50 t", "A_up 50 t"] + cw_hdr, rows))
 
     out.append("\n### Table 4.3: A_s (km) vs climber mass at d_e = 20000 km, m_s = 200 t\n")
     rows = [["**published**"] + [_f(v) for v in published.TABLE_4_3_AMPLITUDE_KM.values()] + ["+0.70 / +0.80"]]
@@ -89,7 +82,7 @@ def report(hypotheses: list[Hypothesis] | None = None, search: bool = True) -> s
         A = [_run_case(h, base.with_(m_s=200 * TONNE, m_e=me, d_e=20000e3))["A"]
              for me in published.TABLE_4_3_AMPLITUDE_KM]
         rows.append([lbl] + [_f(a) for a in A] + [f"{A[1] - A[0]:+.2f} / {A[2] - A[1]:+.2f}"])
-    out.append(_table(["hypothesis", "100 kg", "500 kg", "1000 kg", "increments 100→500 / 500→1000"], rows))
+    out.append(md_table(["hypothesis", "100 kg", "500 kg", "1000 kg", "increments 100→500 / 500→1000"], rows))
 
     out.append("\n### Static station offset u_1H (km) of the literal-j equations vs constants the thesis does "
                "not print\n")
@@ -100,7 +93,7 @@ def report(hypotheses: list[Hypothesis] | None = None, search: bool = True) -> s
     rows = [[lbl] + [_f(station_equilibrium_km(base.with_(m_s=ms * TONNE, **ch), 5, {LIT}))
                      for ms in (50.0, 200.0, 500.0)] for lbl, ch in sens]
     rows.append(["**published A_s**", "2.20", "2.65", "3.85"])
-    out.append(_table(["constants", "50 t", "200 t", "500 t"], rows))
+    out.append(md_table(["constants", "50 t", "200 t", "500 t"], rows))
 
     if search:
         out.append("\n### Exhaustive search over all admissible subsets of the typo switches (linearized; score = "
@@ -116,7 +109,7 @@ def report(hypotheses: list[Hypothesis] | None = None, search: bool = True) -> s
                          _f(b["dA_cw"], "{:.1f}"), _f(b["Aup50"], "{:.3f}")])
         out.append(f"{n_sub} subsets of {len(set(TYPOS) - {'De_over_R'})} switches (De_over_R left out: no climber); "
                    "subsets that flutter, are unstable or have no equilibrium are dropped.\n")
-        out.append(_table(["rank", "switches", "score", "T_1 RMS %", "A_s 4.2 RMS %", "A_s cw RMS %",
+        out.append(md_table(["rank", "switches", "score", "T_1 RMS %", "A_s 4.2 RMS %", "A_s cw RMS %",
                            "A_up 50 t (km)"], rows))
     out.append(f"\n_Generated by `python -m sepipe.forensics` in {time.time() - t0:.0f} s (thesis preset, N = 5 "
                "unless stated, DOP853 rtol 1e-9, atol 1e-4 m, 24 h from rest, 2-min output)._")
