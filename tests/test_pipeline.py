@@ -32,9 +32,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 
 REPO = Path(__file__).resolve().parents[1]
 TINY = REPO / "tests" / "pipeline_tiny.yaml"
+_TINY_CFG = yaml.safe_load(TINY.read_text())
+N_SIMULATIONS = len(_TINY_CFG["presets"]) * len(_TINY_CFG["cases"])  # simulate_case jobs of the tiny DAG
 REFERENCE = REPO / "data" / "reference" / "tiny"
 PRESETS = ("thesis", "consistent")
 REFERENCE_TABLES = ("table_4_1", "table_4_2", "table_4_3", "table_4_4", "design", "convergence",
@@ -88,7 +91,7 @@ def test_dag_runs_and_second_run_has_nothing_to_do(dag):
     for rule in ("simulate_case", "extract_metrics", "collect_catalog", "make_tables", "compute_convergence",
                  "plot_convergence", "plot_figures", "plot_design_figures"):
         assert counts.get(rule, 0) >= 1, f"{rule} did not run: {counts}"
-    assert counts["simulate_case"] == 2 * 7  # both presets x the 7 cases of the tiny config
+    assert counts["simulate_case"] == N_SIMULATIONS  # every preset x every case of the tiny config
     assert second.returncode == 0, second.stdout[-3000:]
     reasons = [line.strip() for line in second.stdout.splitlines()
                if re.match(r"\s*(local)?rule \w+:|\s*reason:", line)]
@@ -107,8 +110,15 @@ def test_tables_and_figures_exist_with_expected_rows(dag):
         t44 = pd.read_csv(tables / "table_4_4.csv")
         assert t44["m_c_thesis_t"].tolist() == [330.0] * 3 + [300.0, 313.5, 346.5, 360.0]  # Table 4.4
         conv = pd.read_csv(tables / "convergence.csv")
-        assert conv.groupby("source")["resolution"].apply(list).to_dict() == {
-            "assumed_modes_simulated": [1, 2, 3], "fem_simulated": [25, 50], "fem_linear_modes": [100, 200]}
+        # both bases' runs, the FEM runs, the linear modes of three bases at the runs' N and of the FEM at as
+        # many elements (>= 2) and on the reference meshes, and the extrapolation of the two finest
+        assert conv.groupby("source", sort=False)["resolution"].apply(list).to_dict() == {
+            "assumed_modes_simulated": [1, 2, 3], "legendre_simulated": [1, 2, 3], "fem_simulated": [25, 50],
+            "sine_linear_modes": [1, 2, 3], "legendre_linear_modes": [1, 2, 3], "legendre_log_linear_modes": [1, 2, 3],
+            "fem_linear_modes": [2, 3, 100, 200], "fem_extrapolated": [200]}
+        summary = pd.read_csv(tables / "convergence_summary.csv")
+        assert set(summary["source"]) == {"assumed_modes_simulated", "legendre_simulated", "sine_linear_modes",
+                                          "legendre_linear_modes", "legendre_log_linear_modes"}
         assert (tables / "table_4_1.md").read_text().startswith("**Table 4.1")
         for k in range(1, 15):
             for ext in ("png", "pdf"):
@@ -117,7 +127,7 @@ def test_tables_and_figures_exist_with_expected_rows(dag):
     for name in ("area_tension", "counterweight_mass"):
         assert (work / "figures" / "design" / f"{name}.pdf").exists()
     catalog = pd.read_csv(work / "data" / "catalog.csv")
-    assert len(catalog) == 2 * (1 + 3 + 4 + 3 + 1 + 3 + 2)  # presets x runs of the tiny sweeps
+    assert len(catalog) == 2 * (1 + 3 + 4 + 3 + 1 + 3 + 3 + 2)  # presets x runs of the tiny sweeps
 
 
 @pytest.mark.parametrize("preset", PRESETS)
@@ -173,12 +183,12 @@ def test_editing_a_case_reruns_only_its_dependents(dag):
 
 
 def test_editing_the_metrics_reextracts_without_resimulating(dag):
-    """sepipe/metrics.py is an input of extract_metrics only: an edit re-extracts every case's periods and
+    """sepipe/analysis/metrics.py is an input of extract_metrics only: an edit re-extracts every case's periods and
     amplitudes and rebuilds what reads them, but reruns no simulation."""
-    dry = dry_run_after_editing(dag[0], "src/sepipe/metrics.py")
+    dry = dry_run_after_editing(dag[0], "src/sepipe/analysis/metrics.py")
     assert dry.returncode == 0, dry.stdout[-3000:]
     counts = job_counts(dry.stdout)
-    assert counts.get("extract_metrics") == 2 * 7, counts
+    assert counts.get("extract_metrics") == N_SIMULATIONS, counts
     assert "simulate_case" not in counts, counts
 
 
@@ -187,7 +197,7 @@ def test_slurm_profile_dry_run(dag):
     dry = snakemake(dag[0], "-n", "--forceall", "--profile", "profiles/slurm")
     assert dry.returncode == 0, dry.stdout[-3000:]
     assert "Using profile profiles/slurm" in dry.stdout
-    assert job_counts(dry.stdout).get("simulate_case") == 2 * 7
+    assert job_counts(dry.stdout).get("simulate_case") == N_SIMULATIONS
 
 
 def test_lint_of_the_snakefile_is_clean_but_for_conda(dag):
