@@ -36,9 +36,14 @@ rule compute_printed_variant:
         REPORT_CONFIG,
         PRINTED_CODE,
     output:
-        "data/report/printed_variant.csv",
+        variant="data/report/printed_variant.csv",
+        # competing stiff-upper explanations (sepipe.forensics.explanations): tidy table and per-explanation scores
+        explanations="data/report/printed_explanations.csv",
+        scores="data/report/printed_explanation_scores.csv",
     log:
         "logs/compute_printed_variant.log",
+    params:
+        overrides=OVERRIDES,  # the pipeline's overrides (a tiny DAG test shrinks the explanations' runs)
     script:
         "../workflow/scripts/compute_printed_variant.py"
 
@@ -68,7 +73,8 @@ rule make_report:
         attribution=rules.compute_sensitivity.output.attribution,
         design=rules.compute_sensitivity.output.design_checks,
         linear=rules.compute_sensitivity.output.linear_periods,
-        printed=rules.compute_printed_variant.output[0],
+        printed=rules.compute_printed_variant.output.variant,
+        printed_explanations=rules.compute_printed_variant.output.scores,
         climber_balance=rules.compute_climber_balance.output.csv,
         figures=REPORT_FIGURES,
         convergence_figures=REPORT_CONVERGENCE_FIGURES,

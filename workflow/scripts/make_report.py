@@ -25,13 +25,15 @@ attr = pd.read_csv(sm.input.attribution)
 design = pd.read_csv(sm.input.design)
 linear = pd.read_csv(sm.input.linear)
 forensic = pd.read_csv(sm.input.printed)
+explanations = pd.read_csv(sm.input.printed_explanations)
 balance = pd.read_csv(sm.input.climber_balance)
 tab = thesis_tables(cat)
 conv = convergence_table(cat, linear)
 own = [("Tables 4.1-4.2: published vs ours", plot_station_mass(tab, sm.output.fig_station_mass)),
        ("Convergence of the first period", plot_convergence(conv, sm.output.fig_convergence))]
 text = build_report(cat, sens, attr, design, linear, figure_paths=list(sm.input.figures), own_figures=own,
-                    meta={"provenance": sm.output.provenance}, forensic=forensic, balance=balance)
+                    meta={"provenance": sm.output.provenance}, forensic=forensic, balance=balance,
+                    explanations=explanations)
 Path(sm.output.tables).parent.mkdir(parents=True, exist_ok=True)
 tab.to_csv(sm.output.tables, index=False)
 conv.to_csv(sm.output.convergence, index=False)

@@ -8,6 +8,8 @@ switches, constants, solver settings) are measured against the published Tables 
 - :mod:`.dynamics`: :func:`simulate_printed` (24 h from rest), :func:`linearize` and the linear periods;
 - :mod:`.hypotheses`: :class:`Hypothesis`, :func:`measure`, :func:`scores`, :func:`subset_search`,
   :func:`forensic_table` (the reproduction report's table);
+- :mod:`.explanations`: competing stiff-upper-ribbon explanations (upper basis from any k, the upper EA
+  scaled, a rigid upper ribbon) on the same tables: :func:`explanation_table`, :func:`explanation_scores`;
 - :mod:`.render`: :func:`report`, the markdown of docs/printed_equations.md;
 - ``python -m sepipe.forensics [--no-search]`` prints that report.
 
@@ -19,6 +21,8 @@ Usage::
 """
 from .dynamics import (Linear, linear_period_printed, linear_periods_printed, linearize, simulate_printed,
                        station_equilibrium_km)
+from .explanations import (Explanation, default_explanations, explanation_scores, explanation_table,
+                           rigid_upper, stiffen_upper)
 from .hypotheses import (CLIMBER_100, LIT, OMEGA_SIDEREAL, PRINTED_NO_XI1, Hypothesis, best_time_scale,
                          default_hypotheses, forensic_table, measure, offset_fit, scores, subset_search,
                          thesis_params)
@@ -33,5 +37,7 @@ __all__ = [
     "station_equilibrium_km",
     "Hypothesis", "LIT", "PRINTED_NO_XI1", "CLIMBER_100", "OMEGA_SIDEREAL", "thesis_params", "default_hypotheses",
     "measure", "scores", "best_time_scale", "offset_fit", "subset_search", "forensic_table",
+    "Explanation", "default_explanations", "explanation_table", "explanation_scores", "stiffen_upper",
+    "rigid_upper",
     "report",
 ]

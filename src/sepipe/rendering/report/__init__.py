@@ -30,7 +30,7 @@ PROVENANCE = "data/report/provenance.yaml"  # where rule make_report records eac
 
 
 def build_report(cat, sens, attr, design, linear, figure_paths=(), own_figures=(), meta=None,
-                 forensic=None, balance=None) -> str:
+                 forensic=None, balance=None, explanations=None) -> str:
     """The whole ``REPRODUCTION.md`` as a string.
 
     Parameters
@@ -50,6 +50,9 @@ def build_report(cat, sens, attr, design, linear, figure_paths=(), own_figures=(
         The printed-equations variant (rule ``compute_printed_variant``).
     balance : pandas.DataFrame, optional
         The climber balance (rule ``compute_climber_balance``).
+    explanations : pandas.DataFrame, optional
+        Scores of the competing stiff-upper-ribbon explanations (rule ``compute_printed_variant``,
+        :func:`sepipe.forensics.explanations.explanation_scores`); None: that subsection reads "not computed".
 
     Returns
     -------
@@ -62,7 +65,7 @@ def build_report(cat, sens, attr, design, linear, figure_paths=(), own_figures=(
         ("verdicts", conclusions_markdown(verdicts.conclusions(cat, sens, design, verdict))),
         ("tables", tables_markdown(tab)),
         ("figures", figures_markdown(cat, design, figure_paths, own_figures)),
-        ("printed", printed_markdown(forensic)),
+        ("printed", printed_markdown(forensic, explanations)),
         ("cause", cause_markdown(sens, attr, design)),
         ("sensitivity", sensitivity_markdown(sens, attr, design)),
         ("convergence", convergence_markdown(conv, verdict, linear)),
