@@ -90,7 +90,8 @@ def bench_pipeline() -> dict:
         peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     # start-up cost of one job: the imports of a rule script in a fresh interpreter
     t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-c", "import sepipe.pipeline.runner, sepipe.api, sepipe.catalog, xarray, scipy"],
+    subprocess.run([sys.executable, "-c",
+                    "import sepipe.pipeline.runner, sepipe.pipeline.api, sepipe.analysis.catalog, xarray, scipy"],
                    check=True)
     start = time.perf_counter() - t0
     return {"wall_s": wall, "jobs": jobs, "process_start_s": start,

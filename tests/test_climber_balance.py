@@ -1,4 +1,4 @@
-"""The counterweight increment that balances a climber (sepipe.climber_balance) against eq. 4.5."""
+"""The counterweight increment that balances a climber (sepipe.analysis.climber_balance) against eq. 4.5."""
 import numpy as np
 import pytest
 

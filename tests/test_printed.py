@@ -1,6 +1,6 @@
-"""The printed equations (3.57)-(3.86) of :mod:`sepipe.printed` against the energy-derived model.
+"""The printed equations (3.57)-(3.86) of :mod:`sepipe.forensics` against the energy-derived model.
 
-With every typo switch off, the transcription must be the same system as :mod:`sepipe.model` (the matrices
+With every typo switch off, the transcription must be the same system as :mod:`sepipe.physics.model` (the matrices
 to round-off, the 24 h run and the first period to ~1e-6); each switch must change something.
 """
 from __future__ import annotations

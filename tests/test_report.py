@@ -115,7 +115,7 @@ def test_thesis_tables_deviation_and_selection():
 
 
 def test_convergence_verdict_is_sepipe_convergence():
-    """The report's convergence verdict is sepipe.convergence.converged_n on sepipe.convergence's table.
+    """The report's convergence verdict is sepipe.analysis.convergence.converged_n on that module's table.
 
     T_1 over N = 1..7: changes 10, 4.5, 0.04, 0.02, 0.77, 0.01 %: a single change below 0.1 % first at N = 4,
     every further change below 0.1 % only from N = 7; FEM (linear modes, 1000 el.) 1.16 h: within 0.1 % of it

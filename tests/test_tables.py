@@ -1,6 +1,6 @@
 """Tables 4.1-4.4, the design table, the Markdown writer and the convergence summary on synthetic catalogs.
 
-Published numbers are the thesis' (Tables 4.1-4.4, section 2.2) as stored in sepipe.published; every
+Published numbers are the thesis' (Tables 4.1-4.4, section 2.2) as stored in sepipe.analysis.published; every
 expected value below is written out by hand from those tables.
 """
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """The printed-index upper basis (model.upper_basis=printed_index, preset thesis_printed) is the thesis'
-section 3.3 read literally: two independent implementations, sepipe.assumed_modes (from the energies, basis
-switched) and sepipe.printed (the printed nondimensional matrices, switch upper_index_literal), must agree."""
+section 3.3 read literally: two independent implementations, sepipe.physics.assumed_modes (from the energies, basis
+switched) and sepipe.forensics (the printed nondimensional matrices, switch upper_index_literal), must agree."""
 import numpy as np
 import pytest
 

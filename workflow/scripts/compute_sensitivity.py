@@ -1,6 +1,6 @@
 """Snakemake rule compute_sensitivity: one-at-a-time sensitivity of the thesis baseline and the report's checks.
 
-Writes data/report/{sensitivity,attribution,design_checks,linear_periods}.csv (see sepipe.sensitivity).
+Writes data/report/{sensitivity,attribution,design_checks,linear_periods}.csv (see sepipe.analysis.sensitivity).
 By hand: run it through Snakemake (`snakemake -j1 data/report/sensitivity.csv`).
 """
 import logging

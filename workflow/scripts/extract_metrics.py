@@ -1,4 +1,4 @@
-"""Snakemake rule extract_metrics: periods and amplitudes (sepipe.metrics) of every run of one case."""
+"""Snakemake rule extract_metrics: periods and amplitudes (sepipe.analysis.metrics) of every run of one case."""
 import logging
 from pathlib import Path
 

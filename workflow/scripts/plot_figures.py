@@ -1,6 +1,6 @@
 """Snakemake rule plot_figures: thesis Figures 4.1-4.14 of one preset (PNG and PDF).
 
-The run shown in each figure is found by its sweep member label (sepipe.runner.member_label), the same
+The run shown in each figure is found by its sweep member label (sepipe.pipeline.runner.member_label), the same
 name simulate_case gave the file.
 """
 import logging

@@ -10,7 +10,7 @@ Every number of ``report/REPRODUCTION.md`` that is not read from the pipeline's 
   first period without a station (Pearson; Cohen & Misra), eq. (4.6) checked against the elastic statics.
 * :func:`linear_periods`: first linear period, assumed modes against finite elements.
 
-Results are DataFrames in thesis units (km, t, h, N); :mod:`sepipe.report` turns them into markdown.
+Results are DataFrames in thesis units (km, t, h, N); :mod:`sepipe.rendering.report` turns them into markdown.
 ``extra`` overrides (e.g. ``["model.n_modes=3", "sim.duration_h=12"]``) shrink every run for the CI check.
 """
 from __future__ import annotations
@@ -273,7 +273,7 @@ def design_checks(preset: str, n_elements: int = 500, n_modes: int = 20) -> list
     f = lambda dm: equilibrium(climb, pc.with_(m_c=pc.m_c + dm))["station_equilibrium_km"] - no_climber  # noqa
     rows += [
         ("climber_altitude_km", float("nan"), alt / KM, "km", "(1 + eps0) d_e: the climber's altitude in the model"),
-        ("eq_4_6_ratio", float("nan"), ratio, "-", "Delta m_c / m_e at that altitude, sepipe.design"),
+        ("eq_4_6_ratio", float("nan"), ratio, "-", "Delta m_c / m_e at that altitude, sepipe.physics.design"),
         ("eq_4_6_printed_ratio", float("nan"), printed, "-", "the same, eq. 4.6 as printed"),
         ("climber_station_shift_printed_km", 0.0, printed_comp, "km", "m_c + printed eq. 4.6 increment"),
         ("station_equilibrium_no_climber_km", float("nan"), no_climber, "km", "station equilibrium offset"),

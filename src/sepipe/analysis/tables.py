@@ -1,6 +1,6 @@
 """Thesis Tables 4.1-4.4 and the design table: our numbers beside the published ones.
 
-Pure functions: run-catalog DataFrames (one row per run, columns of :mod:`sepipe.catalog`) in, tables out.
+Pure functions: run-catalog DataFrames (one row per run, columns of :mod:`sepipe.analysis.catalog`) in, tables out.
 Units are the thesis' (t, kg, km, h); ``deviation_pct`` is 100 (ours / thesis - 1). :data:`CAPTIONS` and
 :data:`NOTES` go with each table; :func:`sepipe.rendering.markdown.markdown` writes them as markdown.
 """
@@ -28,14 +28,16 @@ CAPTIONS = {
     "design": "Design numbers of chapter 2 (sections 2.2.1-2.2.4).",
 }
 NOTE_STATION_AMPLITUDE = "A_s: half peak-to-peak of the station displacement u_1H over the run."
-NOTE_DOMINANT_PERIOD = ("T_s_h: period of the best-fit sinusoid of u_1H over the run (sepipe.metrics.dominant_period);"
+NOTE_DOMINANT_PERIOD = ("T_s_h: period of the best-fit sinusoid of u_1H over the run "
+                        "(sepipe.analysis.metrics.dominant_period);"
       f" n/a where the station is at rest (A_s < {NOISE_KM:g} km).")
 NOTE_LINEAR_PERIOD = "first_mode_period_h: first linear mode about the static equilibrium."
 NOTES = {
     "table_4_1": [NOTE_DOMINANT_PERIOD, NOTE_LINEAR_PERIOD],
     "table_4_2": [NOTE_STATION_AMPLITUDE],
     "table_4_3": [NOTE_STATION_AMPLITUDE],
-    "table_4_4": [NOTE_DOMINANT_PERIOD, NOTE_LINEAR_PERIOD, NOTE_STATION_AMPLITUDE, "A_c: half peak-to-peak of the counterweight displacement U_c.",
+    "table_4_4": [NOTE_DOMINANT_PERIOD, NOTE_LINEAR_PERIOD, NOTE_STATION_AMPLITUDE,
+                  "A_c: half peak-to-peak of the counterweight displacement U_c.",
                   "m_c_t: the counterweight simulated (thesis preset: 330 t printed x scale; consistent preset: "
                   "eq. 2.13 x scale)."],
     "design": ["counterweight_mass_t: the mass simulated; counterweight_mass_eq_2_13_t: eq. 2.13 for the "
@@ -166,7 +168,7 @@ def table_4_4(station_mass: pd.DataFrame, counterweight_mass: pd.DataFrame) -> p
     return pd.concat([sm_rows, cw_rows], ignore_index=True)
 
 
-# design-summary key -> (published key in sepipe.published.DESIGN, unit)
+# design-summary key -> (published key in sepipe.analysis.published.DESIGN, unit)
 DESIGN_ROWS = {
     "counterweight_mass_t": ("counterweight_mass_t", "t"),
     "counterweight_mass_eq_2_13_t": ("counterweight_mass_t", "t"),
@@ -185,8 +187,8 @@ PUBLISHED_EXTRA = {"counterweight_mass_144000km_t": pub.COUNTERWEIGHT_144000_KM_
 
 
 def design_table(summary: Mapping[str, float]) -> pd.DataFrame:
-    """Design numbers (:func:`sepipe.design.summary`, plus ``counterweight_mass_144000km_t`` if given) vs
-    the thesis' chapter-2 numbers (:data:`sepipe.published.DESIGN`)."""
+    """Design numbers (:func:`sepipe.physics.design.summary`, plus ``counterweight_mass_144000km_t`` if given) vs
+    the thesis' chapter-2 numbers (:data:`sepipe.analysis.published.DESIGN`)."""
     rows = []
     for key, (pub_key, unit) in DESIGN_ROWS.items():
         if key not in summary:

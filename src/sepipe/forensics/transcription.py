@@ -1,6 +1,6 @@
 """The thesis' nondimensional matrix equation (3.57) transcribed AS PRINTED, with one switch per typo.
 
-Forensic companion of :mod:`sepipe.model`: instead of deriving the equations from the energies, this module
+Forensic companion of :mod:`sepipe.physics.model`: instead of deriving the equations from the energies, this module
 types in section 3.3 of the thesis term by term,
 
     M q'' + K q + F(q) = B                                                           (3.57)
@@ -18,7 +18,7 @@ rho_m = gamma A_m, gamma = sigma/(g h), sigma = E eps0, and the tapers F_1, F_2 
 
 Every place where the print is wrong or ambiguous is a named switch in :data:`TYPOS`; modelling choices
 and mistakes that are not in the print (mass terms dropped, ...) are in :data:`VARIANTS`. With no switch on,
-the equations are the correct ones and reproduce :mod:`sepipe.model` to round-off (tests/test_printed.py).
+the equations are the correct ones and reproduce :mod:`sepipe.physics.model` to round-off (tests/test_printed.py).
 :data:`PRINTED` is the set of wrong symbols in single formulas (3.47, 3.66, 3.74, 3.84). The upper-block
 index ranges are a separate ambiguity: the print gives j = N+1..2N for the upper coordinates and writes
 phi_j(xi_2), (-1)^(j+1), pi^2 (i-1/2)(j-1/2) with that j; no switch means the intended local index j - N,
@@ -176,13 +176,13 @@ def assemble(p: Params, n_modes: int = 5, typos: Iterable[str] = (), n_quad: int
     Parameters
     ----------
     p : Params
-        SI parameters (see :func:`sepipe.params_config.to_params`). The climber must be on the lower ribbon.
+        SI parameters (see :func:`sepipe.pipeline.parameters.to_params`). The climber must be on the lower ribbon.
     n_modes : int
         N, modes per ribbon segment (2N coordinates).
     typos : iterable of str
         Names from :data:`TYPOS` and :data:`VARIANTS`; empty = the corrected equations.
     n_quad : int, optional
-        Gauss points per segment (default: as :mod:`sepipe.assumed_modes`, for the largest wave number).
+        Gauss points per segment (default: as :mod:`sepipe.physics.assumed_modes`, for the largest wave number).
     """
     s = _check_switches(typos)
     if p.m_e > 0.0 and p.d_e > p.L01:

@@ -1,6 +1,6 @@
 """Compiled right-hand side for the fast integration path (numba, cached on disk), used by CyRK.
 
-Same equations as :func:`sepipe.integrate.make_rhs`: qddot = (M^-1 J^T) f(r) - M^-1 g - (M^-1 K) q with
+Same equations as :func:`sepipe.physics.integrate.make_rhs`: qddot = (M^-1 J^T) f(r) - M^-1 g - (M^-1 K) q with
 f = w (Omega^2 r - mu / r^2), r = r0 + J q (SI units). The kernel takes no function arguments, so numba
 caches it between processes (first compile a few seconds, later loads about 0.4 s).
 """

@@ -1,8 +1,8 @@
 """Third, independent check of the linear periods: the continuum eigenproblem solved by shooting.
 
-The assumed modes (:mod:`sepipe.assumed_modes`) and the finite elements (:mod:`sepipe.fem`) share
-:class:`sepipe.model.Model`, i.e. the same sampled energy. This module shares nothing with them except
-:class:`~sepipe.params.Params`: it re-derives the taper from eq. (2.5) itself and integrates the
+The assumed modes (:mod:`sepipe.physics.assumed_modes`) and the finite elements (:mod:`sepipe.physics.fem`) share
+:class:`sepipe.physics.model.Model`, i.e. the same sampled energy. This module shares nothing with them except
+:class:`~sepipe.physics.params.Params`: it re-derives the taper from eq. (2.5) itself and integrates the
 linearised equation of motion of the *continuum* with ``scipy.integrate.solve_ivp``; the eigenvalues are
 the roots of the end-condition residual, found with ``scipy.optimize.brentq``.
 

@@ -34,7 +34,7 @@ def build_model(cfg: DictConfig, params: Params | None = None) -> Model:
 
 
 def design(cfg: DictConfig) -> dict:
-    """Design numbers (km, t, kN): see :func:`sepipe.design.summary`."""
+    """Design numbers (km, t, kN): see :func:`sepipe.physics.design.summary`."""
     validate(cfg)
     return _design.summary(to_params(cfg))
 
@@ -57,7 +57,7 @@ def initial_state(cfg: DictConfig, model: Model, eq_q: np.ndarray, mo) -> tuple[
 
 
 def simulate(cfg: DictConfig) -> xr.Dataset:
-    """Nonlinear response over ``sim.duration_h`` as a dataset in thesis units (see :mod:`sepipe.dataset`)."""
+    """Nonlinear response over ``sim.duration_h`` as a dataset in thesis units (see :mod:`sepipe.pipeline.dataset`)."""
     validate(cfg)
     model = build_model(cfg)
     eq = solve_equilibrium(model)

@@ -1,4 +1,4 @@
-"""From a validated config (thesis units) to SI :class:`~sepipe.params.Params`, filling derived values."""
+"""From a validated config (thesis units) to SI :class:`~sepipe.physics.params.Params`, filling derived values."""
 from __future__ import annotations
 
 import math

@@ -83,8 +83,8 @@ def _full(table: pd.DataFrame, preset: str | None):
         ref = cv.reference_row(table, q)
         _axis(ax, f"|relative error| of {label}")
         ax.set_xlim(0.5, 20.5)
-        ax.set_title(f"reference: {fem_name(None if ref is None else ref['source'], 0 if ref is None else ref['resolution'])}",
-                     fontsize=8)
+        name = fem_name(None, 0) if ref is None else fem_name(ref["source"], ref["resolution"])
+        ax.set_title(f"reference: {name}", fontsize=8)
         if drawn:
             ax.legend(fontsize=7, loc="lower left")
         else:

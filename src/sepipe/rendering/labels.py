@@ -4,8 +4,10 @@ from __future__ import annotations
 __all__ = ["CONVERGENCE_QUANTITIES", "SOURCE_NAMES", "fem_name"]
 
 # sepipe.analysis.convergence's ``source`` column -> its name in tables and legends
-SOURCE_NAMES = {"assumed_modes_simulated": "sine basis (simulated)", "legendre_simulated": "Legendre basis (simulated)",
-                "sine_linear_modes": "sine basis (linear modes)", "legendre_linear_modes": "Legendre basis (linear modes)",
+SOURCE_NAMES = {"assumed_modes_simulated": "sine basis (simulated)",
+                "legendre_simulated": "Legendre basis (simulated)",
+                "sine_linear_modes": "sine basis (linear modes)",
+                "legendre_linear_modes": "Legendre basis (linear modes)",
                 "legendre_log_linear_modes": "Legendre in ln r (linear modes)", "fem_simulated": "FEM simulated",
                 "fem_linear_modes": "FEM linear modes", "fem_extrapolated": "FEM extrapolated"}
 # the convergence study's quantities -> their short names in the report
