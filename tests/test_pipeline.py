@@ -34,6 +34,8 @@ import pandas as pd
 import pytest
 import yaml
 
+from sepipe.analysis.tables import NOISE_KM
+
 REPO = Path(__file__).resolve().parents[1]
 TINY = REPO / "tests" / "pipeline_tiny.yaml"
 _TINY_CFG = yaml.safe_load(TINY.read_text())
@@ -144,8 +146,15 @@ def test_tables_match_committed_reference(dag, preset, name):
     assert len(ours) == len(ref)
     for col in ref.columns:
         if pd.api.types.is_numeric_dtype(ref[col]):
-            np.testing.assert_allclose(ours[col].to_numpy(float), ref[col].to_numpy(float), rtol=RTOL,
-                                       atol=ATOL, err_msg=f"{preset}/{name}.csv column {col}")
+            x, y = ours[col].to_numpy(float), ref[col].to_numpy(float)
+            if col.startswith("A_") and col.endswith("_km"):
+                # an amplitude at rest (the consistent preset's exact equilibrium) is integration noise,
+                # 5e-6 to 2e-5 km here, whose digits change with the compiled kernel's round-off: it must stay
+                # noise (below NOISE_KM), not match to the digit
+                noise = y < NOISE_KM
+                assert (x[noise] < NOISE_KM).all(), f"{preset}/{name}.csv column {col}: {x[noise]} not at rest"
+                x, y = x[~noise], y[~noise]
+            np.testing.assert_allclose(x, y, rtol=RTOL, atol=ATOL, err_msg=f"{preset}/{name}.csv column {col}")
         else:
             assert ours[col].astype(str).tolist() == ref[col].astype(str).tolist(), col
 

@@ -19,8 +19,9 @@ do so too; this module measures them on the same published cases with the energy
 Every case is the thesis preset, 24 h from rest (q = 0), N = 5, DOP853 rtol 1e-9, atol 1e-4 m (the
 defaults of ``sim``; :func:`sepipe.physics.integrate.integrate`'s compiled path), 2-min output:
 T_s = :func:`sepipe.analysis.metrics.dominant_period` of the station displacement u_1H (h), A_s = half its
-peak-to-peak (km), A_up = half the peak-to-peak of the upper ribbon's end relative to the station, u_2(L02) - eps0 L02 (km), as in :func:`.hypotheses.measure`; T_1 = first linear
-period about the static equilibrium (h), also at N = 3, 6, 7, 10.
+peak-to-peak (km), A_up = half the peak-to-peak of the upper ribbon's end relative to the station,
+u_2(L02) - eps0 L02 (km), as in :func:`.hypotheses.measure`; T_1 = first linear period about the static
+equilibrium (h), also at N = 3, 6, 7, 10.
 """
 from __future__ import annotations
 
