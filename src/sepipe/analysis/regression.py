@@ -30,7 +30,8 @@ REDUCED = {
     "members": {"station_mass": ["mass_t-50", "mass_t-200", "mass_t-500"],
                 "counterweight_mass": ["scale-0.909091", "scale-1.09091"],
                 "climber_mass": ["mass_kg-100", "mass_kg-1000"], "station_offset": ["run"],
-                "convergence": ["n_modes-1", "n_modes-2", "n_modes-3"], "convergence_fem": ["n_elements-25"]},
+                "convergence": ["n_modes-1", "n_modes-2", "n_modes-3"],
+                "convergence_legendre": ["n_modes-1", "n_modes-2", "n_modes-3"], "convergence_fem": ["n_elements-25"]},
     "sensitivity": ["baseline", "day_sidereal", "geo_radius_derived", "offset_static_load", "all_consistent"],
 }
 # Columns compared with the references, per frame: (key columns, value columns)
