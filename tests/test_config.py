@@ -1,4 +1,5 @@
 """Every case composes and validates; the schema rejects bad keys and types; derived values are filled."""
+import math
 from pathlib import Path
 
 import pytest
@@ -28,8 +29,11 @@ def test_every_case_and_sweep_member_composes_and_validates(preset, case):
 def test_presets_fill_derived_values():
     c = to_params(sepipe.compose(["constants=consistent"]))
     t = to_params(sepipe.compose(["constants=thesis"]))
-    # consistent: R_G = (mu / Omega^2)^(1/3) with Omega = 2 pi / 24 h -> 42241.1 km (computed, not printed)
+    # consistent: R_G = (mu / Omega^2)^(1/3) with Omega = 2 pi / 24 h -> 42241.1 km (computed, not printed):
+    # closed form from the preset's inputs mu = 398600.44 km^3/s^2, day = 24 h, written out here
     assert c.R_G / 1e3 == pytest.approx(42241.1, abs=0.1)
+    assert c.R_G == pytest.approx((398600.44e9 / (2 * math.pi / 86400.0) ** 2) ** (1 / 3), rel=1e-14)
+    assert c.g == pytest.approx(398600.44e9 / 6378e3**2, rel=1e-14)  # g = mu / R^2 = 9.7986 m/s^2
     assert (c.R + c.L01 * (1 + c.eps0)) == pytest.approx(c.R_G, rel=1e-14)  # eq. 2.15
     assert c.L == pytest.approx(1e8, rel=1e-14)  # eq. 2.16
     # thesis: the printed values (section 2.2.2, 4.1)
@@ -38,7 +42,7 @@ def test_presets_fill_derived_values():
 
 def test_overrides_and_scale():
     p = to_params(sepipe.compose(["constants=thesis", "counterweight.scale=0.95", "station.mass_t=50"]))
-    assert p.m_c == pytest.approx(313.5e3) and p.m_s == 50e3
+    assert p.m_c == pytest.approx(0.95 * 330e3) and p.m_s == 50e3  # 313.5 t: the printed 330 t x 0.95
 
 
 @pytest.mark.parametrize("override", ["station.mass_tt=1", "model.n_modes=abc", "sim.initial=sideways",

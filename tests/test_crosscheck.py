@@ -1,7 +1,7 @@
 """Three independent computations of the linear periods, and the thesis' matrix form (3.57)-(3.86).
 
-* assumed modes (global sines, eqs. 3.3-3.4) and linear FEM share :class:`sepipe.model.Model`;
-* :mod:`sepipe.shooting` integrates the linearised continuum ODE and shares nothing but Params.
+* assumed modes (global sines, eqs. 3.3-3.4) and linear FEM share :class:`sepipe.physics.model.Model`;
+* :mod:`sepipe.physics.shooting` integrates the linearised continuum ODE and shares nothing but Params.
 
 Measured (consistent preset, m_s = 200 t, command in docs/derivation.md "Verification"):
 shooting 5.758440 / 2.122251 / 1.024164 h; FEM 800 elements lower by 1.35e-6 / 7.8e-7 / 1.02e-6
@@ -37,7 +37,10 @@ def periods(p_consistent):
 
 
 def test_shooting_periods_regression(periods):
-    # Pinned from the measurement above (rtol 1e-6, 1000x the shooting's own rtol sensitivity of 5e-12).
+    # Regression pin of this code's own shooting output (rtol 1e-6, 1000x the shooting's own rtol
+    # sensitivity of 5e-12). Independent sources for the same numbers: the FEM (a second discretization,
+    # h^2-extrapolated to 1e-9 in test_shooting_agrees_with_fem), the closed-form 2-DOF limit
+    # (test_shooting_massless_ribbon_limit) and the fixed-free rod (test_closed_form, to 1e-13).
     np.testing.assert_allclose(periods["shoot"] / HOUR, [5.758440, 2.122251, 1.024164], rtol=1e-6)
     assert np.all(np.diff(periods["shoot"]) < 0)
 
@@ -52,7 +55,12 @@ def test_assumed_modes_converge_toward_fem(periods):
     assert np.all(np.diff(gaps, axis=0) < 0)
     # measured gaps of mode 1 (h): 0.0975, 0.0452, 0.0183 -> at least a factor 1.8 per doubling of N
     assert np.all(gaps[:-1, 0] / gaps[1:, 0] > 1.8)
+    # Regression pin of the AM's own gaps; their reference, FEM 800, is a second method (1e-6 from the
+    # shooting continuum), and the same gaps measured against shooting differ by 7.8e-6 h, the FEM 800
+    # error (bound 3e-5 h).
     np.testing.assert_allclose(gaps[:, 0] / HOUR, [0.09754, 0.04518, 0.01833], rtol=2e-3)
+    gaps_shoot = np.array([periods["shoot"][0] - periods[f"am{N}"][0] for N in N_LIST])
+    np.testing.assert_allclose(gaps_shoot, gaps[:, 0], rtol=0, atol=3e-5 * HOUR)
 
 
 def test_fem_converges_second_order(periods):

@@ -1,4 +1,4 @@
-"""Design numbers of chapter 2 and eqs. 4.3-4.6 (sepipe.design), and the presets' geometry.
+"""Design numbers of chapter 2 and eqs. 4.3-4.6 (sepipe.physics.design), and the presets' geometry.
 
 Reference numbers are the thesis' (section given at each test); tolerances follow the thesis' own
 rounding ("about 330 tons" is a number rounded to 10 t, "about 6" to an integer). Exact identities are
@@ -16,6 +16,20 @@ TONNE = 1e3
 KM = 1e3
 
 
+def _F(p, s):
+    """Taper exponent of eq. 2.5 written out here, independently of design.taper_exponent."""
+    r = p.R + s * (1 + p.eps0)
+    return p.R**2 / (p.h * p.R_G * (1 + p.eps0)) * (1.5 - p.R_G / r - r**2 / (2 * p.R_G**2))
+
+
+def _balance_counterweight(p, L):
+    """Counterweight that holds the top tension, m_c (Omega^2 r_C - mu / r_C^2) = sigma A_m exp F(L0),
+    r_C = R + L, L0 = L / (1 + eps0): the static balance of the counterweight (thesis 2.2.2, before the
+    rewriting into eq. 2.13 with g = mu/R^2 and Omega^2 = mu/R_G^3). Independent of design.py."""
+    rC = p.R + L
+    return p.E * p.eps0 * p.A_m * np.exp(_F(p, L / (1 + p.eps0))) / (p.Omega**2 * rC - p.mu / rC**2)
+
+
 # --- counterweight, eq. 2.13 -------------------------------------------------------------------------
 
 def test_counterweight_about_330_t(p_consistent):
@@ -23,8 +37,11 @@ def test_counterweight_about_330_t(p_consistent):
     # A_m = 10 mm^2, h = 2750 km. "About 330" = rounded to 10 t -> [325, 335] t.
     m_c = design.counterweight_mass(p_consistent)
     assert 325 * TONNE <= m_c <= 335 * TONNE
-    # Regression pin: we measure 329.6617 t (consistent preset; R_G = (mu/Omega^2)^(1/3)).
+    # Regression pin: we measure 329.6617 t (consistent preset; R_G = (mu/Omega^2)^(1/3)). Independent
+    # check of that number: the counterweight's own force balance with eq. 2.5 written out above (exact in
+    # the consistent preset; measured agreement 3e-15).
     assert m_c == pytest.approx(329.6617 * TONNE, rel=1e-6)
+    assert m_c == pytest.approx(_balance_counterweight(p_consistent, p_consistent.L), rel=1e-12)
     # The consistent preset derives counterweight.mass_t = null from eq. 2.13 itself.
     assert p_consistent.m_c == m_c
 
@@ -32,15 +49,12 @@ def test_counterweight_about_330_t(p_consistent):
 def test_counterweight_eq_2_13_is_the_tension_balance(p_consistent, p_thesis):
     # Eq. 2.13 is the counterweight's static balance m_c (Omega^2 r_C - mu/r_C^2) = sigma A(L0) rewritten
     # with g = mu/R^2 and Omega^2 = mu/R_G^3, which the consistent preset satisfies exactly.
+    # (_balance_counterweight writes the balance and eq. 2.5 out independently of design.py.)
     p = p_consistent
-    rC = p.R + p.L
-    balance = p.sigma * design.area(p, p.L0) / (p.Omega**2 * rC - p.mu / rC**2)
-    assert design.counterweight_mass(p) == pytest.approx(balance, rel=1e-12)
+    assert design.counterweight_mass(p) == pytest.approx(_balance_counterweight(p, p.L), rel=1e-12)
     # With the thesis' printed constants (g = 9.81, R_G = 42164 km) the two forms differ: the check bites.
     p = p_thesis
-    rC = p.R + p.L
-    balance = p.sigma * design.area(p, p.L0) / (p.Omega**2 * rC - p.mu / rC**2)
-    assert abs(design.counterweight_mass(p) / balance - 1) > 1e-3
+    assert abs(design.counterweight_mass(p) / _balance_counterweight(p, p.L) - 1) > 1e-3
 
 
 def test_shorter_ribbon_needs_heavier_counterweight(p_consistent):
@@ -52,8 +66,13 @@ def test_shorter_ribbon_needs_heavier_counterweight(p_consistent):
     assert np.all(np.diff(m) < 0)
     # The thesis adds "for the total length of about 144,000 km, the mass of the counterweight will be about
     # 50 tons". Eq. 2.13 does not give that: 79.67 t at 144000 km (50 t needs L = 156970 km). Pinned as a
-    # documented discrepancy (docs/derivation.md), not as agreement.
+    # documented discrepancy (docs/derivation.md), not as agreement. The 79.668 t is this code's output,
+    # checked independently by the counterweight's force balance (measured agreement 3e-15), and the 50 t
+    # length (rounded to 10 km) by the same balance.
     assert design.counterweight_mass(p, 144000 * KM) == pytest.approx(79.668 * TONNE, rel=1e-4)
+    assert design.counterweight_mass(p, 144000 * KM) == pytest.approx(_balance_counterweight(p, 144000 * KM),
+                                                                     rel=1e-12)
+    assert _balance_counterweight(p, 156970 * KM) == pytest.approx(50 * TONNE, rel=1e-3)
     assert design.counterweight_mass(p, (p.R_G - p.R) * 1.0001) > 1e3 * m[0]
 
 
@@ -68,20 +87,20 @@ def test_ribbon_mass_about_990_t(p_consistent):
     assert m > 900 * TONNE
     # independent quadrature of gamma A_m exp F over the whole ribbon, written from eq. 2.5 directly
     def rho(s):
-        r = p.R + s * (1 + p.eps0)
-        F = p.R**2 / (p.h * p.R_G * (1 + p.eps0)) * (1.5 - p.R_G / r - r**2 / (2 * p.R_G**2))
-        return p.E * p.eps0 / (p.g * p.h) * p.A_m * np.exp(F)
+        return p.E * p.eps0 / (p.g * p.h) * p.A_m * np.exp(_F(p, s))
     ref, _ = quad(rho, 0.0, p.L0, points=[p.L01], limit=400, epsrel=1e-13)
     assert m == pytest.approx(ref, rel=1e-10)
 
 
 def test_taper_ratio_about_6(preset_params):
     # Thesis 2.2.1: "the taper ratio will be about 6" (rounded to an integer -> [5.5, 6.5]). We get 5.68.
+    # Independent: exp(-F(0)) with F written out from eq. 2.5 in this file.
     p = preset_params
     ratio = design.taper_ratio(p)
     assert 5.5 <= ratio <= 6.5
     # Eq. 2.12 is exp(-F(0)) of eq. 2.5 exactly: (1 - x)^2 (1 + x/2) = 1 - 3x/2 + x^3/2, x = R/R_G.
     assert ratio == pytest.approx(np.exp(-design.taper_exponent(p, 0.0)), rel=1e-12)
+    assert ratio == pytest.approx(np.exp(-_F(p, 0.0)), rel=1e-12)
     assert design.area(p, 0.0) == pytest.approx(p.A_m / ratio, rel=1e-12)
 
 
@@ -138,8 +157,9 @@ def test_lengths_thesis(p_thesis):
     # 42206.6 km, 42.6 km above the printed R_G = 42164 km (documented in docs/derivation.md).
     p = p_thesis
     assert (p.L01, p.L02) == (34617 * KM, 62001 * KM)
+    # 42.595 km = 6378 + 34617 x 1.035 - 42164 km, arithmetic on the printed numbers (eps0 = 0.035)
     assert (p.R + p.L01 * (1 + p.eps0) - p.R_G) / KM == pytest.approx(42.595, abs=1e-3)
-    assert p.L / KM == pytest.approx(100000, abs=1.0)  # eq. 2.16 with the rounded lengths
+    assert p.L / KM == pytest.approx(100000, abs=1.0)  # eq. 2.16: (34617 + 62001) x 1.035 = 99999.6 km
 
 
 # --- climber force and eq. 4.6 ------------------------------------------------------------------------------
