@@ -1,0 +1,319 @@
+"""Climbers moving along the ribbon with a prescribed s_c(t): equations of motion, drive force and energy.
+
+Derivation: docs/derivation.md, section 9 ("Moving climbers"), eqs. (MC1)-(MC12). The ribbon is a
+:class:`~sepipe.physics.model.Model` built **without** the climber point mass; each climber c (mass m_c, kg)
+has the radius r_c = r0(s_c) + j(s_c) . q, r0(s) = R + (1 + eps0) s (MC2), with j(s) the J row of the
+discretization at the material coordinate s (:class:`Rows`). Lagrange's equations with s_c(t) prescribed,
+
+    (M + sum_c m_c j_c j_c^T) qddot = Q(q) + sum_c m_c j_c [f(r_c) - a_c],                            (MC6)
+    a_c = 2 s' j'.qdot + s'^2 j''.q + b_c s'',   b_c = (1 + eps0) + j'.q,  f(r) = Omega^2 r - mu / r^2,
+
+the drive force F_c = m_c (rddot_c - f(r_c)) (N, radial = along the ribbon, MC8), its power P_c = F_c b_c s'
+(W, MC9) and dE/dt = sum_c P_c for the rotating-frame energy E (MC10-MC11). Where j' jumps (the station for
+assumed modes, every node for FEM) the momentum is continuous and qdot jumps (MC12); :func:`simulate`
+splits the integration there and at the profile's breakpoints. SI units throughout.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+import scipy.linalg as sla
+import scipy.sparse.linalg as spla
+from numpy.polynomial import legendre as npleg
+from scipy.integrate import solve_ivp
+
+from . import bases, fem
+from .model import Model
+from .params import Params
+from .transit import Transit
+
+
+# --- rows j(s), j'(s), j''(s) of the discretization ----------------------------------------------------
+
+@lru_cache(maxsize=None)
+def _legendre_curvature_coefficients(n_modes: int, first: int) -> np.ndarray:
+    """Legendre-series coefficients (rows: degree, columns: function) of d^2 psi_k / d xi^2 as a function of
+    x = 2 xi - 1: psi_k' = sqrt(2 (2k-1)) P_{k-1}(x), so psi_k'' = 2 sqrt(2 (2k-1)) P'_{k-1}(x); psi_1'' = 0."""
+    top = first + n_modes - 1
+    C = np.zeros((max(top, 1), n_modes))
+    for col, k in enumerate(range(first, first + n_modes)):
+        if k >= 2:
+            d = npleg.legder(np.eye(k)[k - 1])
+            C[:d.size, col] = 2.0 * np.sqrt(2.0 * (2 * k - 1)) * d
+    return C
+
+
+def _legendre_curvatures(xi, n_modes: int, first: int = 1):
+    """d^2 psi_i / d xi^2 of :func:`sepipe.physics.bases.legendre_values`, shape (len(xi), N) (-)."""
+    xi = np.atleast_1d(np.asarray(xi, dtype=float))
+    return np.atleast_2d(npleg.legval(2.0 * xi - 1.0, _legendre_curvature_coefficients(n_modes, first)).T)
+
+
+def _curvature_function(basis: str, lower: bool, radius_ratio: float):
+    """d^2 phi / d xi^2 for family ``basis`` on one segment (the second derivative bases.py does not give)."""
+    if basis == "sine":
+        def curv(xi, n, first=1):
+            k = (np.arange(first, first + n) - 0.5) * np.pi
+            return -bases.sine_values(xi, n, first) * k**2
+        return curv
+    if basis == "legendre" or (basis == "legendre_log" and not lower):
+        return _legendre_curvatures
+    if basis == "legendre_log":
+        eta, deta = bases.log_radius_map(radius_ratio)
+        beta = radius_ratio - 1.0
+
+        def curv(xi, n, first=1):
+            xi = np.atleast_1d(np.asarray(xi, dtype=float))
+            e1 = deta(xi)
+            e2 = -e1 * beta / (1.0 + beta * xi)  # d^2 eta / d xi^2
+            return (_legendre_curvatures(eta(xi), n, first) * e1[:, None]**2
+                    + bases.legendre_slopes(eta(xi), n, first) * e2[:, None])
+        return curv
+    raise ValueError(f"model.basis: must be one of {', '.join(bases.FAMILIES)} (got {basis!r})")
+
+
+@dataclass
+class Rows:
+    """j(s), j'(s), j''(s) of a discretization (eq. MC2-MC3): ``jet(s, seg)`` -> three (n,) arrays (1, 1/m,
+    1/m^2 per unit q); ``segment(s)`` -> index of the smooth piece containing s; ``kinks`` (m): the
+    material coordinates where j' jumps (pieces meet). At a kink ``seg`` says which side is meant."""
+
+    n: int
+    kinks: np.ndarray
+    segment: callable
+    jet: callable
+
+
+def assumed_modes_rows(p: Params, n_modes: int, upper_first: int = 1, basis: str = "sine") -> Rows:
+    """Rows of :func:`sepipe.physics.assumed_modes.build` (same family, N and upper_first) at any s in [0, L0].
+
+    Piece 0 is the lower ribbon (s <= L01), piece 1 the upper ribbon: station row + upper field, eq. (3.9).
+    """
+    N = n_modes
+    one = 1.0 + p.eps0
+    r_g, r_s, r_c = p.R, p.R + p.L01 * one, p.R + p.L0 * one
+    low, up = bases.segments(basis, r_g, r_s, r_c)
+    c_low = _curvature_function(basis, True, r_s / r_g)
+    c_up = _curvature_function(basis, False, r_c / r_s)
+    end = low.end_values(N)
+    z = np.zeros(N)
+
+    def jet(s, seg):
+        if seg == 0:
+            xi = s / p.L01
+            return (np.concatenate([low.values(xi, N)[0], z]), np.concatenate([low.slopes(xi, N)[0] / p.L01, z]),
+                    np.concatenate([c_low(xi, N)[0] / p.L01**2, z]))
+        xi = (s - p.L01) / p.L02
+        return (np.concatenate([end, up.values(xi, N, upper_first)[0]]),
+                np.concatenate([z, up.slopes(xi, N, upper_first)[0] / p.L02]),
+                np.concatenate([z, c_up(xi, N, upper_first)[0] / p.L02**2]))
+
+    return Rows(n=2 * N, kinks=np.array([p.L01]), segment=lambda s: int(s > p.L01), jet=jet)
+
+
+def fem_rows(p: Params, n_elements: int) -> Rows:
+    """Rows of :func:`sepipe.physics.fem.build`: linear hats, piece k = element k, j'' = 0 inside elements."""
+    grid = fem.nodes(p, n_elements)
+    n = grid.size - 1
+
+    def segment(s):
+        return int(np.clip(np.searchsorted(grid, s, side="right") - 1, 0, grid.size - 2))
+
+    def jet(s, k):
+        h = grid[k + 1] - grid[k]
+        t = (s - grid[k]) / h
+        j, dj = np.zeros(n + 1), np.zeros(n + 1)
+        j[k], j[k + 1] = 1.0 - t, t
+        dj[k], dj[k + 1] = -1.0 / h, 1.0 / h
+        return j[1:], dj[1:], np.zeros(n)  # node 0 is clamped
+
+    return Rows(n=n, kinks=grid[1:-1].copy(), segment=segment, jet=jet)
+
+
+def rows_for(model: Model, basis: str = "sine") -> Rows:
+    """The :class:`Rows` of ``model`` (``basis``: the family it was built with, assumed modes only).
+
+    Raises ValueError if the rows do not reproduce the model's output fields (e.g. a wrong ``basis``).
+    """
+    p = model.params
+    if model.method == "fem":
+        rows = fem_rows(p, model.n // 2)
+    else:
+        first = int(model.coord_names[model.n // 2][1:])
+        rows = assumed_modes_rows(p, model.n // 2, first, basis)
+    for name, s in (("lower", model.xi * p.L01), ("upper", p.L01 + model.xi * p.L02)):
+        J = np.array([rows.jet(x, rows.segment(x))[0] for x in s])
+        if name == "upper":
+            J = J - model.probes["station"][None, :]
+        if not np.allclose(J, np.asarray(model.fields[name]), rtol=0, atol=1e-12):
+            raise ValueError(f"rows_for: the rows do not reproduce the model's {name} field (basis {basis!r}?)")
+    return rows
+
+
+# --- the equations of motion -----------------------------------------------------------------------------
+
+class TransitSystem:
+    """Ribbon ``model`` (no climber mass) + climbers of mass ``masses`` (kg) on the ``transits``, eqs. (MC6)-(MC9)."""
+
+    def __init__(self, model: Model, rows: Rows, transits: list[Transit], masses):
+        self.model, self.rows, self.transits = model, rows, list(transits)
+        self.m = np.atleast_1d(np.asarray(masses, dtype=float))
+        if self.m.size != len(self.transits) or not np.all(self.m > 0):
+            raise ValueError("climber masses: one positive mass (kg) per transit")
+        p = model.params
+        L0 = p.L0
+        for tr in self.transits:
+            if not (0.0 < min(tr.start_m, tr.end_m) and max(tr.start_m, tr.end_m) < L0):
+                raise ValueError(f"transit: start and end must lie in (0, {L0:g}) m, on the unstretched ribbon")
+        self.one, self.om2, self.mu = 1.0 + p.eps0, p.Omega**2, p.mu
+        if model.sparse:
+            lu = spla.splu(model.M.tocsc())
+            self.solve_M = lambda B: lu.solve(np.asarray(B))
+        else:
+            Minv = sla.cho_solve(sla.cho_factor(model.M), np.eye(model.n))  # n <= ~100: one mat-vec per call
+            self.solve_M = lambda B: Minv @ B
+
+    def profile(self, t):
+        """Positions (m), speeds (m/s), accelerations (m/s^2) of all climbers at time t, each (k,)."""
+        return tuple(np.array(x) for x in zip(*(tr.state(t) for tr in self.transits)))
+
+    def segments(self, t):
+        """Smooth piece of the rows each climber is on at time t."""
+        return [self.rows.segment(s) for s in self.profile(t)[0]]
+
+    def kinematics(self, t, q, qdot, segs):
+        """Per climber: rows j (n, k), r_c (m), b_c (-), rdot_c (m/s), transport accel a_c (m/s^2), s' (m/s)."""
+        s, v, acc = self.profile(t)
+        jets = [self.rows.jet(si, g) for si, g in zip(s, segs)]
+        Jc = np.column_stack([jt[0] for jt in jets])
+        dJ = np.column_stack([jt[1] for jt in jets])
+        ddJ = np.column_stack([jt[2] for jt in jets])
+        r = self.model.params.R + self.one * s + Jc.T @ q  # (MC2)
+        b = self.one + dJ.T @ q
+        rdot = Jc.T @ qdot + b * v  # (MC3)
+        a_tr = 2.0 * v * (dJ.T @ qdot) + v**2 * (ddJ.T @ q) + b * acc  # (MC5)
+        return Jc, r, b, rdot, a_tr, v
+
+    def _inverse_A(self, Jc, B):
+        """(M + Jc diag(m) Jc^T)^-1 B by Woodbury, with M^-1 from the model's factorization."""
+        X, Z = self.solve_M(B), self.solve_M(Jc)
+        S = np.diag(1.0 / self.m) + Jc.T @ Z
+        return X - Z @ np.linalg.solve(S, Jc.T @ X)
+
+    def evaluate(self, t, q, qdot, segs):
+        """qddot (n,) from (MC6), drive force F_c (N, MC8) and drive power P_c (W, MC9), each (k,)."""
+        Jc, r, b, rdot, a_tr, v = self.kinematics(t, q, qdot, segs)
+        f = self.om2 * r - self.mu / r**2
+        Q = self.model.generalized_force(q) + Jc @ (self.m * (f - a_tr))
+        qddot = self._inverse_A(Jc, Q)
+        F = self.m * (Jc.T @ qddot + a_tr - f)
+        return qddot, F, F * b * v
+
+    def rhs(self, t, y, segs=None):
+        """f(t, y) for y = (q, qdot) (m, m/s): returns (qdot, qddot). ``segs``: pieces (default: at t)."""
+        n = self.model.n
+        segs = self.segments(t) if segs is None else segs
+        return np.concatenate([y[n:], self.evaluate(t, y[:n], y[n:], segs)[0]])
+
+    def energy(self, t, q, qdot, segs):
+        """Rotating-frame energy E - const (J, MC10): ribbon T + V(q) - V(0), climbers' 1/2 m rdot^2 + m (U(r_c)
+        - U(r0(start))), U(r) = -mu/r - Omega^2 r^2 / 2, differences formed without cancellation."""
+        Jc, r, b, rdot, _, _ = self.kinematics(t, q, qdot, segs)
+        r_ref = self.model.params.R + self.one * np.array([tr.start_m for tr in self.transits])
+        dU = (r - r_ref) * (self.mu / (r * r_ref) - 0.5 * self.om2 * (r + r_ref))
+        return float(self.model.energy(q, qdot) + np.sum(self.m * (0.5 * rdot**2 + dU)))
+
+    def jump(self, t, q, qdot, old, new):
+        """qdot after the climbers pass kinks at time t (pieces old -> new): momentum continuity (MC12).
+
+        Returns the new qdot and the kinetic-energy change per climber (J), which is drive work."""
+        segs, dW = list(old), np.zeros(self.m.size)
+        for c in [c for c in range(self.m.size) if old[c] != new[c]]:
+            e0 = self.energy(t, q, qdot, segs)
+            _, _, b_old, _, _, v = self.kinematics(t, q, qdot, segs)
+            segs[c] = new[c]
+            Jc, _, b_new, _, _, _ = self.kinematics(t, q, qdot, segs)
+            qdot = qdot - self._inverse_A(Jc, Jc[:, c] * self.m[c] * (b_new[c] - b_old[c]) * v[c])
+            dW[c] = self.energy(t, q, qdot, segs) - e0
+        return qdot, dW
+
+
+@dataclass(frozen=True)
+class TransitRun:
+    """Output of :func:`simulate` on the grid t (s): q, qdot (n, nt) in m, m/s; per climber (k, nt):
+    position s (m), speed (m/s), radius (m), drive force F (N), drive power P (W), cumulative drive work W (J);
+    energy E(t) (J, MC10, E(0) as the reference is up to the caller: E - E[0] = W.sum(0) by MC11)."""
+
+    t: np.ndarray
+    q: np.ndarray
+    qdot: np.ndarray
+    position: np.ndarray
+    speed: np.ndarray
+    radius: np.ndarray
+    force: np.ndarray
+    power: np.ndarray
+    work: np.ndarray
+    energy: np.ndarray
+    events: np.ndarray  # interval boundaries used (s): breakpoints and kink crossings
+    nfev: int
+
+
+def event_times(system: TransitSystem, duration_s: float) -> np.ndarray:
+    """Profile breakpoints and kink crossings of all climbers in (0, duration_s), sorted (s)."""
+    ts = []
+    for tr in system.transits:
+        ts.extend(tr.breakpoints())
+        lo, hi = sorted((tr.start_m, tr.end_m))
+        ts.extend(tr.time_at(s) for s in system.rows.kinks if lo < s < hi)
+    ts = np.unique(np.asarray(ts, dtype=float))
+    return ts[(ts > 0.0) & (ts < duration_s)]
+
+
+def simulate(system: TransitSystem, q0, qdot0, duration_s: float, n_out: int, rtol: float = 1e-9,
+             atol_m: float = 1e-4, atol_J: float = 1e-3) -> TransitRun:
+    """Integrate (MC6) with scipy's DOP853 from (q0, qdot0) at t = 0 and sample ``n_out`` times in [0, duration].
+
+    The drive work W_c (MC9) is integrated with the state. The run is split at :func:`event_times`; at a kink
+    crossing qdot jumps by (MC12) and the kinetic-energy change is added to the crossing climber's work.
+    Tolerances: ``atol_m`` on displacements, atol_m / 100 s on velocities, ``atol_J`` on the work.
+    Raises RuntimeError if the solver fails or returns non-finite values.
+    """
+    n, k = system.model.n, system.m.size
+    t_out = np.linspace(0.0, duration_s, n_out)
+    edges = np.concatenate([[0.0], event_times(system, duration_s), [duration_s]])
+    atol = np.concatenate([np.full(n, atol_m), np.full(n, atol_m * 1e-2), np.full(k, atol_J)])
+    y = np.concatenate([np.asarray(q0, float), np.asarray(qdot0, float), np.zeros(k)])
+    Y, SEG, nfev, segs_prev = np.empty((2 * n + k, n_out)), [None] * n_out, 0, None
+    for i, (ta, tb) in enumerate(zip(edges[:-1], edges[1:])):
+        segs = system.segments(0.5 * (ta + tb))
+        if segs_prev is not None and segs != segs_prev:
+            qdot, dW = system.jump(ta, y[:n], y[n:2 * n], segs_prev, segs)
+            y = np.concatenate([y[:n], qdot, y[2 * n:] + dW])
+        segs_prev = segs
+        last = i == edges.size - 2
+        sel = np.nonzero((t_out >= ta) & ((t_out < tb) | (last & (t_out <= tb))))[0]
+
+        def fun(t, yy, segs=segs):
+            qddot, _, P = system.evaluate(t, yy[:n], yy[n:2 * n], segs)
+            return np.concatenate([yy[n:2 * n], qddot, P])
+
+        t_eval = np.unique(np.append(t_out[sel], tb))  # tb last: the state carried to the next interval
+        sol = solve_ivp(fun, (ta, tb), y, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
+        if sol.status != 0 or not np.all(np.isfinite(sol.y)) or sol.y.shape[1] != t_eval.size:
+            raise RuntimeError(f"integration failed (DOP853, rtol={rtol:g}) in [{ta:g}, {tb:g}] s: {sol.message}")
+        nfev += int(sol.nfev)
+        Y[:, sel] = sol.y[:, :sel.size]
+        for j in sel:
+            SEG[j] = segs
+        y = sol.y[:, -1]
+    q, qdot, W = Y[:n], Y[n:2 * n], Y[2 * n:]
+    s, v = (np.array([getattr(tr, f)(t_out) for tr in system.transits]) for f in ("position", "speed"))
+    F, P, r, E = np.empty((k, n_out)), np.empty((k, n_out)), np.empty((k, n_out)), np.empty(n_out)
+    for j in range(n_out):
+        _, F[:, j], P[:, j] = system.evaluate(t_out[j], q[:, j], qdot[:, j], SEG[j])
+        r[:, j] = system.kinematics(t_out[j], q[:, j], qdot[:, j], SEG[j])[1]
+        E[j] = system.energy(t_out[j], q[:, j], qdot[:, j], SEG[j])
+    return TransitRun(t=t_out, q=q, qdot=qdot, position=s, speed=v, radius=r, force=F, power=P, work=W,
+                      energy=E, events=edges[1:-1], nfev=nfev)
