@@ -17,7 +17,7 @@ from matplotlib.ticker import MaxNLocator
 
 from ..analysis import convergence as cv
 from ..analysis import published as pub
-from .labels import SOURCE_NAMES, fem_name
+from .labels import SOURCE_NAMES
 from .style import figure
 
 __all__ = ["convergence_figure"]
@@ -61,6 +61,15 @@ def _error(rows: pd.DataFrame, q: str) -> tuple[np.ndarray, np.ndarray]:
     return rows["resolution"].to_numpy(float), np.maximum(np.abs(rows[f"gap_{q}_pct"].to_numpy(float)) / 100, _FLOOR)
 
 
+def _short_reference(ref) -> str:
+    """The FEM reference of a panel in a few words (the legend of :func:`~.labels.fem_name` is too long)."""
+    if ref is None:
+        return "none"
+    n = int(ref["resolution"])
+    return {"fem_extrapolated": f"FEM extrapolated to h -> 0 from {n} elements",
+            "fem_linear_modes": f"FEM linear modes, {n} elements"}.get(ref["source"], f"FEM simulated, {n} elements")
+
+
 def _axis(ax, ylabel: str) -> None:
     ax.set_yscale("log")
     ax.xaxis.set_major_locator(MaxNLocator(integer=True))
@@ -83,8 +92,7 @@ def _full(table: pd.DataFrame, preset: str | None):
         ref = cv.reference_row(table, q)
         _axis(ax, f"|relative error| of {label}")
         ax.set_xlim(0.5, 20.5)
-        name = fem_name(None, 0) if ref is None else fem_name(ref["source"], ref["resolution"])
-        ax.set_title(f"reference: {name}", fontsize=8)
+        ax.set_title(f"reference: {_short_reference(ref)}", fontsize=8)
         if drawn:
             ax.legend(fontsize=7, loc="lower left")
         else:
