@@ -144,15 +144,18 @@ def test_tables_match_committed_reference(dag, preset, name):
     ours, ref = pd.read_csv(produced), pd.read_csv(reference)
     assert list(ours.columns) == list(ref.columns)
     assert len(ours) == len(ref)
+    # an amplitude at rest (the consistent preset's exact equilibrium) is integration noise, 5e-6 to 2e-5 km
+    # here, whose digits change with the compiled kernel's round-off: it must stay noise (below NOISE_KM), and
+    # what is derived from it (its deviation from the thesis) is not compared
+    at_rest = {c: ref[c].to_numpy(float) < NOISE_KM for c in ref.columns if c.startswith("A_") and c.endswith("_km")}
     for col in ref.columns:
         if pd.api.types.is_numeric_dtype(ref[col]):
             x, y = ours[col].to_numpy(float), ref[col].to_numpy(float)
-            if col.startswith("A_") and col.endswith("_km"):
-                # an amplitude at rest (the consistent preset's exact equilibrium) is integration noise,
-                # 5e-6 to 2e-5 km here, whose digits change with the compiled kernel's round-off: it must stay
-                # noise (below NOISE_KM), not match to the digit
-                noise = y < NOISE_KM
-                assert (x[noise] < NOISE_KM).all(), f"{preset}/{name}.csv column {col}: {x[noise]} not at rest"
+            amplitude = next((c for c in at_rest if col.startswith(c[: -len("_km")])), None)
+            if amplitude is not None:
+                noise = at_rest[amplitude]
+                if col == amplitude:
+                    assert (x[noise] < NOISE_KM).all(), f"{preset}/{name}.csv column {col}: {x[noise]} not at rest"
                 x, y = x[~noise], y[~noise]
             np.testing.assert_allclose(x, y, rtol=RTOL, atol=ATOL, err_msg=f"{preset}/{name}.csv column {col}")
         else:
