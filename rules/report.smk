@@ -37,15 +37,27 @@ rule compute_printed_variant:
         PRINTED_CODE,
     output:
         variant="data/report/printed_variant.csv",
+    log:
+        "logs/compute_printed_variant.log",
+    script:
+        "../workflow/scripts/compute_printed_variant.py"
+
+
+# its own rule, so that it runs beside compute_printed_variant (each about 45-100 s on one core)
+rule compute_printed_explanations:
+    input:
+        REPORT_CONFIG,
+        PRINTED_CODE,
+    output:
         # competing stiff-upper explanations (sepipe.forensics.explanations): tidy table and per-explanation scores
         explanations="data/report/printed_explanations.csv",
         scores="data/report/printed_explanation_scores.csv",
     log:
-        "logs/compute_printed_variant.log",
+        "logs/compute_printed_explanations.log",
     params:
         overrides=OVERRIDES,  # the pipeline's overrides (a tiny DAG test shrinks the explanations' runs)
     script:
-        "../workflow/scripts/compute_printed_variant.py"
+        "../workflow/scripts/compute_printed_explanations.py"
 
 
 rule compute_climber_balance:
@@ -74,7 +86,7 @@ rule make_report:
         design=rules.compute_sensitivity.output.design_checks,
         linear=rules.compute_sensitivity.output.linear_periods,
         printed=rules.compute_printed_variant.output.variant,
-        printed_explanations=rules.compute_printed_variant.output.scores,
+        printed_explanations=rules.compute_printed_explanations.output.scores,
         climber_balance=rules.compute_climber_balance.output.csv,
         figures=REPORT_FIGURES,
         convergence_figures=REPORT_CONVERGENCE_FIGURES,
