@@ -29,6 +29,7 @@ PARAMETERS = {  # column -> dotted config key
     "climber_mass_kg": "climber.mass_kg",
     "climber_position_km": "climber.position_km",
     "climber_radial_inertia": "climber.radial_inertia",
+    "climber_motion": "climber.motion",
     "initial": "sim.initial",
     "initial_station_offset_km": "sim.initial_station_offset_km",
     "initial_shape": "sim.initial_shape",
@@ -61,6 +62,9 @@ def row(path: Path, ds: xr.Dataset | None = None) -> dict:
     out["energy_drift_relative"] = ds.attrs["energy_drift_relative"]
     out["rhs_evaluations"] = ds.attrs["rhs_evaluations"]
     out["integrator"] = ds.attrs.get("integrator", "")
+    # transits only (sepipe.pipeline.transit_run): the stress flags; NaN where the run did not check them
+    for flag in ("stress_exceeded", "ribbon_slack"):
+        out[flag] = float(ds.attrs.get(flag, float("nan")))
     out["config_hash"] = ds.attrs["config_hash"]
     out["path"] = str(path)
     return out

@@ -18,7 +18,8 @@ from ..physics.params import HOUR, KM, Params
 from ..physics.statics import solve_equilibrium
 from .dataset import modes_dataset, run_dataset
 from .parameters import to_params
-from .schema import Basis, Initial, Method, Shape, UpperBasis
+from .schema import Basis, Initial, Method, Motion, Shape, UpperBasis
+from .transit_run import simulate_transit
 from .validation import validate
 
 
@@ -59,6 +60,8 @@ def initial_state(cfg: DictConfig, model: Model, eq_q: np.ndarray, mo) -> tuple[
 def simulate(cfg: DictConfig) -> xr.Dataset:
     """Nonlinear response over ``sim.duration_h`` as a dataset in thesis units (see :mod:`sepipe.pipeline.dataset`)."""
     validate(cfg)
+    if Motion(cfg.climber.motion) is Motion.transit:
+        return simulate_transit(cfg, build_model)
     model = build_model(cfg)
     eq = solve_equilibrium(model)
     mo = linear_modes(model, eq.q, cfg.model.n_linear_modes)

@@ -52,6 +52,12 @@ def geometry_checks(cfg: DictConfig) -> None:
                          f"(got {pos:g})")
 
 
+def unstretched_length_km(cfg: DictConfig) -> float:
+    """Unstretched ribbon length L01 + L02 (km) of a case."""
+    b = _base(cfg)
+    return (b["L01"] + b["L02"]) / KM
+
+
 def to_params(cfg: DictConfig) -> Params:
     """SI parameters of a case; m_c from eq. (2.13) when ``counterweight.mass_t`` is null, times scale."""
     b = _base(cfg)

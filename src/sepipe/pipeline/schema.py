@@ -31,6 +31,11 @@ class Basis(str, Enum):
     legendre_log = "legendre_log"  # the same polynomials in ln(r0), fastest convergence (same docs)
 
 
+class Motion(str, Enum):
+    static = "static"  # the thesis' climber at climber.position_km
+    transit = "transit"  # climbers moving from climber.start_km to climber.end_km (sepipe.physics.climbers)
+
+
 class Initial(str, Enum):
     rest = "rest"  # q = 0, qdot = 0 (thesis 4.1)
     equilibrium = "equilibrium"  # q = q*, the static solution
@@ -77,7 +82,19 @@ class CounterweightConfig:
 class ClimberConfig:
     mass_kg: float = 0.0
     position_km: float = 20000.0  # unstretched coordinate from the ground (thesis d_e, eq. 3.6)
-    radial_inertia: bool = False  # the thesis omits it (eq. 3.11)
+    radial_inertia: bool = False  # the thesis omits it (eq. 3.11); a transit always has it
+    motion: Motion = Motion.static
+    # transit: unstretched coordinates from the ground (like position_km), cruise speed, speed ramps at
+    # both ends, departure of the first climber, rest at the end; `count` climbers leave `spacing_h` apart
+    start_km: float = 20000.0
+    end_km: float = 30000.0
+    speed_km_h: float = 200.0
+    ramp_min: float = 10.0
+    depart_h: float = 0.0
+    dwell_h: float = 0.0
+    count: int = 1
+    spacing_h: float = 0.0
+    allow_unfinished: bool = False  # true: a trip that ends after sim.duration_h is wanted
 
 
 @dataclass
@@ -103,6 +120,7 @@ class SimConfig:
     backend: str = "auto"  # auto | scipy | cyrk (compiled DOP853, assumed modes only)
     rtol: float = 1e-9
     atol_m: float = 1e-4
+    stress_margin: float = 0.1  # flag a run whose ribbon stress exceeds (1 + margin) E eps0
 
 
 @dataclass

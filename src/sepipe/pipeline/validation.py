@@ -4,9 +4,10 @@ from __future__ import annotations
 from omegaconf import DictConfig
 
 from ..physics.integrate import BACKENDS, CYRK_NEEDS
-from ..physics.params import check_range
-from .parameters import geometry_checks
-from .schema import SOLVERS, Method
+from ..physics.params import KM, check_range
+from ..physics.transit import Transit
+from .parameters import geometry_checks, unstretched_length_km
+from .schema import SOLVERS, Method, Motion
 
 
 def _check(key: str, value, lo=None, hi=None, lo_open=False):
@@ -51,5 +52,50 @@ def validate(cfg: DictConfig) -> None:
                          f"(got {s.output_step_min:g})")
     if s.solver not in SOLVERS:
         raise ValueError(f"sim.solver: must be one of {', '.join(SOLVERS)} (got {s.solver!r})")
+    _check("sim.stress_margin", s.stress_margin, 0.0, 10.0)
     # geometry: needs the derived GEO radius, so it is checked on the SI parameters
     geometry_checks(cfg)
+    if Motion(cfg.climber.motion) is Motion.transit:
+        validate_transit(cfg)
+
+
+def transits(cfg: DictConfig) -> list[Transit]:
+    """The climbers' motions of ``cfg.climber`` (SI): ``count`` transits departing ``spacing_h`` apart."""
+    c = cfg.climber
+    return [Transit(c.start_km * KM, c.end_km * KM, speed_m_s=c.speed_km_h / 3.6, ramp_s=c.ramp_min * 60.0,
+                    depart_s=(c.depart_h + k * c.spacing_h) * 3600.0, dwell_s=c.dwell_h * 3600.0)
+            for k in range(int(c.count))]
+
+
+def validate_transit(cfg: DictConfig) -> None:
+    """Checks of ``climber.motion=transit``: on the ribbon, moving, ramps that fit, a trip within the run."""
+    c, s = cfg.climber, cfg.sim
+    if c.mass_kg <= 0.0:
+        raise ValueError(f"climber.mass_kg: a transit needs a climber mass > 0 kg (got {c.mass_kg:g})")
+    L0_km = unstretched_length_km(cfg)
+    for key in ("start_km", "end_km"):
+        if not (0.0 < c[key] < L0_km):
+            raise ValueError(f"climber.{key}: must be in (0, {L0_km:.1f}) km, on the unstretched ribbon "
+                             f"(got {c[key]:g})")
+    if c.start_km == c.end_km:
+        raise ValueError(f"climber.end_km: must differ from climber.start_km = {c.start_km:g} km")
+    _check("climber.speed_km_h", c.speed_km_h, 0.0, 1.0e5, lo_open=True)
+    _check("climber.ramp_min", c.ramp_min, 0.0, 1.0e6)
+    _check("climber.depart_h", c.depart_h, 0.0, s.duration_h)
+    _check("climber.dwell_h", c.dwell_h, 0.0, 1.0e5)
+    _check("climber.count", c.count, 1, 100)
+    _check("climber.spacing_h", c.spacing_h, 0.0, 1.0e5)
+    distance_km = abs(c.end_km - c.start_km)
+    ramp_km = c.speed_km_h * c.ramp_min / 60.0  # both ramps together cover speed x ramp
+    if ramp_km > distance_km:
+        raise ValueError(f"climber.ramp_min: ramps of {c.ramp_min:g} min at {c.speed_km_h:g} km/h need a trip of "
+                         f"at least {ramp_km:.1f} km (got {distance_km:.1f} km)")
+    if s.backend == "cyrk" or s.solver != "DOP853":
+        raise ValueError(f"sim.backend: a transit integrates with scipy's DOP853 (backend auto or scipy, solver "
+                         f"DOP853; got {s.backend}, {s.solver})")
+    if s.initial_station_offset_km != 0.0:
+        raise ValueError("sim.initial_station_offset_km: must be 0 with climber.motion=transit")
+    end_h = max(tr.arrival_s for tr in transits(cfg)) / 3600.0
+    if end_h > s.duration_h and not c.allow_unfinished:
+        raise ValueError(f"sim.duration_h: the last climber arrives at {end_h:.2f} h, after sim.duration_h = "
+                         f"{s.duration_h:g} h; lengthen the run or set climber.allow_unfinished=true")
