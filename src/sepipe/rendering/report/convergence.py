@@ -50,7 +50,8 @@ def _legendre_text(verdict: pd.DataFrame) -> str:
         return fill(T, "legendre.not_run")
     t1, a = rows["first_mode_period_h"], rows.get("station_amplitude_km")
     return fill(T, "legendre", tol_pct=CONVERGED_PCT, converged_n=pub.CONVERGED_N,
-                t1_gap_n5_pct=t1["gap_n5_pct"], t1_gap_n5_abs_pct=abs(t1["gap_n5_pct"]), t1_within_n=t1["within_n"], t1_gap_max_pct=t1["gap_at_max_n_pct"],
+                t1_gap_n5_pct=t1["gap_n5_pct"], t1_gap_n5_abs_pct=abs(t1["gap_n5_pct"]),
+                t1_within_n=t1["within_n"], t1_gap_max_pct=t1["gap_at_max_n_pct"],
                 a_gap_n5_pct=np.nan if a is None else a["gap_n5_pct"],
                 a_within_n=np.nan if a is None else a["within_n"], max_n=t1["max_n"])
 
