@@ -46,7 +46,8 @@ def test_earth_preset_first_period_matches_the_independent_shooting_solution():
     cfg = sepipe.compose(["constants=earth", "model.method=fem", "model.n_elements=3000"])
     fem = float(sepipe.modes(cfg)["period"].values[0])
     shoot = shooting_periods(to_params(cfg), n=1)[0] / 3600.0
-    # two methods: FEM (error ~ h^2, 8e-8 relative at 3000 elements, docs/derivation.md) and shooting
+    # two methods: FEM (error ~ h^2; measured 9.6e-8 relative at 3000 elements against the h -> 0 extrapolation,
+    # consistent preset, data/tables/consistent/convergence.csv) and shooting
     assert fem == pytest.approx(shoot, rel=1e-6)
     # and it differs from the 24 h `consistent` preset by more than that: the preset matters
     other = float(sepipe.modes(sepipe.compose(["constants=consistent", "model.method=fem",

@@ -13,6 +13,7 @@ import xarray as xr
 
 import sepipe
 from sepipe.analysis.catalog import row
+from sepipe.analysis.sensitivity import merge
 
 TRANSIT = ["climber.motion=transit", "climber.mass_kg=10000", "climber.start_km=20000", "climber.end_km=21000",
            "climber.speed_km_h=200", "sim.duration_h=6", "sim.initial=equilibrium", "model.basis=legendre",
@@ -20,8 +21,7 @@ TRANSIT = ["climber.motion=transit", "climber.mass_kg=10000", "climber.start_km=
 
 
 def with_(*changes):
-    keys = {c.split("=", 1)[0] for c in changes}
-    return [t for t in TRANSIT if t.split("=", 1)[0] not in keys] + list(changes)
+    return merge(TRANSIT, list(changes))
 
 
 @pytest.mark.parametrize("change, key", [

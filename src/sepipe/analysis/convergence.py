@@ -60,12 +60,6 @@ def linear_sweep(base_overrides: list[str], n_values, fem_elements, bases=LINEAR
     return pd.DataFrame(rows)
 
 
-def fem_linear_modes(base_overrides: list[str], n_elements: list[int]) -> pd.DataFrame:
-    """First and second linear period (h) of the FEM model on each mesh, via :func:`sepipe.modes`."""
-    sweep = linear_sweep(base_overrides, [], n_elements, bases=())
-    return sweep.rename(columns={"resolution": "n_elements"}).drop(columns=["source", "third_mode_period_h"])
-
-
 def richardson(fem_modes: pd.DataFrame) -> dict | None:
     """Periods extrapolated from the two finest FEM meshes, T = T_f + (T_f - T_c) / ((n_f / n_c)^2 - 1)
     (linear elements: error ~ h^2), None with fewer than two meshes."""

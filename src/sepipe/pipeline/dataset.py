@@ -38,14 +38,19 @@ def modes_dataset(model, mo) -> xr.Dataset:
     )
 
 
-def run_dataset(cfg: DictConfig, model, eq, mo, traj) -> xr.Dataset:
-    """One run: time series (km) of the station, upper ribbon, counterweight, fields along xi, modes."""
+def run_dataset(cfg: DictConfig, model, eq, mo, traj, energy=None) -> xr.Dataset:
+    """One run: time series (km) of the station, upper ribbon, counterweight, fields along xi, modes.
+
+    ``energy``: the rotating-frame energy (J) along time when the system is more than ``model`` (climbers in
+    transit); default: ``model.energy`` of each state."""
     p = model.params
     t_h = traj.t / HOUR
     pr = model.probes
     station = pr["station"] @ traj.q
     upper = pr["upper"] @ traj.q
-    energy = np.array([model.energy(q, v) for q, v in zip(traj.q.T, traj.qdot.T)])
+    if energy is None:
+        energy = np.array([model.energy(q, v) for q, v in zip(traj.q.T, traj.qdot.T)])
+    energy = np.asarray(energy, dtype=float)
     data = {
         "station_displacement": _var("time", station / KM, "km",
                                      "station displacement from its reference radius R + (1 + eps0) L01 "

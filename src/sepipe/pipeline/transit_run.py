@@ -21,16 +21,12 @@ from ..physics.integrate import Trajectory
 from ..physics.modal import linear_modes
 from ..physics.params import HOUR, KM
 from ..physics.statics import solve_equilibrium
-from .dataset import run_dataset
+from .dataset import _var, run_dataset
 from .parameters import to_params
 from .schema import Basis, Initial, Method
 from .validation import transits
 
 log = logging.getLogger(__name__)
-
-
-def _var(dims, data, units, long_name):
-    return (dims, np.asarray(data), {"units": units, "long_name": long_name})
 
 
 def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
@@ -51,9 +47,9 @@ def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
     run = climbers.simulate(system, q0, np.zeros(model.n), s.duration_h * HOUR, n_out, rtol=s.rtol,
                             atol_m=s.atol_m)
     traj = Trajectory(run.t, run.q, run.qdot, run.nfev, "scipy DOP853 (moving climbers, sepipe.physics.climbers)")
-    ds = run_dataset(cfg, model, eq, linear_modes(model, eq.q, cfg.model.n_linear_modes), traj)
-    energy = run.energy - run.energy[0]
+    energy = run.energy - run.energy[0]  # ribbon and climbers (MC10); its change is the drive work (MC11)
     work = run.work.sum(axis=0)
+    ds = run_dataset(cfg, model, eq, linear_modes(model, eq.q, cfg.model.n_linear_modes), traj, energy=run.energy)
     stress = p.E * (p.eps0 + np.asarray(model.D @ run.q))  # at every elastic sample and time (Pa)
     design = p.E * p.eps0
     ds = ds.assign({
@@ -63,18 +59,18 @@ def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
         "drive_force": _var(("climber", "time"), run.force, "N", "radial drive (constraint) force on the climber"),
         "drive_power": _var(("climber", "time"), run.power, "W", "power of the drive"),
         "drive_work": _var(("climber", "time"), run.work, "J", "work of the drive since the start"),
-        "energy_change": _var("time", energy, "J",
-                              "rotating-frame energy of ribbon and climbers minus its initial value"),
         "max_stress": _var("time", stress.max(axis=0), "Pa", "largest ribbon stress"),
     })
     ds = ds.assign_coords(climber=("climber", np.arange(1, len(moves) + 1), {"long_name": "climber number"}))
     exceeded = bool(stress.max() > (1.0 + s.stress_margin) * design)
     slack = bool(stress.min() <= 0.0)
+    balance = float(np.max(np.abs(energy - work)) / max(np.max(np.abs(work)), 1.0))
     ds.attrs.update({
+        "energy_drift_relative": balance,  # not conserved here: what is conserved is E - W
         "climber_motion": "transit", "climber_count": len(moves),
         "max_stress_Pa": float(stress.max()), "design_stress_Pa": float(design),
         "stress_margin": float(s.stress_margin), "stress_exceeded": int(exceeded), "ribbon_slack": int(slack),
-        "energy_balance_relative": float(np.max(np.abs(energy - work)) / max(np.max(np.abs(work)), 1.0)),
+        "energy_balance_relative": balance,
     })
     if exceeded or slack:
         log.warning("%s: the ribbon %s (max stress %.3g Pa, design %.3g Pa)", cfg.name,
