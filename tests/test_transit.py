@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import sepipe
-from sepipe.physics import assumed_modes, climbers, integrate
+from sepipe.physics import assumed_modes, climbers, integrate, transit_solve
 from sepipe.physics.statics import solve_equilibrium
 from sepipe.physics.transit import Transit
 from sepipe.pipeline.parameters import to_params
@@ -75,7 +75,7 @@ def test_parked_climber_is_the_static_climber_with_inertia(params):
                               atol_m=1e-6)
     ribbon = assumed_modes.build(params, N)
     parked = Transit(d_e, d_e + 1.0e6, 50.0, 100.0, depart_s=2 * T)  # departs after the run
-    run = climbers.simulate(climbers.TransitSystem(ribbon, climbers.rows_for(ribbon), [parked], [m_e]),
+    run = transit_solve.simulate(climbers.TransitSystem(ribbon, climbers.rows_for(ribbon), [parked], [m_e]),
                             np.zeros(2 * N), np.zeros(2 * N), T, 73, rtol=1e-10, atol_m=1e-6)
     st = ribbon.probes["station"]
     # same ODE, same scheme and tolerances (step sequences differ slightly: the work is part of our state):
@@ -102,7 +102,7 @@ CROSS = dict(mass=1.0e4, half=2.0e5, speed=200.0, ramp=200.0)  # 10 t, station -
 def _crossing(params, rows, ribbon, T, n_out, rtol=1e-10):
     c = CROSS
     tr = Transit(params.L01 - c["half"], params.L01 + c["half"], c["speed"], c["ramp"])
-    return climbers.simulate(climbers.TransitSystem(ribbon, rows, [tr], [c["mass"]]), np.zeros(2 * N),
+    return transit_solve.simulate(climbers.TransitSystem(ribbon, rows, [tr], [c["mass"]]), np.zeros(2 * N),
                              np.zeros(2 * N), T, n_out, rtol=rtol, atol_m=1e-4 * rtol / 1e-9,
                              atol_J=1e-3 * rtol / 1e-9), tr
 
@@ -174,7 +174,7 @@ def test_slow_transit_tracks_equilibrium(params):
 
     tr = Transit(2.0e7, 2.5e7, 25.0, 2 * T1)  # 5000 km in 2.4e5 s = 11.6 T1, ramps of 2 T1
     sys_ = climbers.TransitSystem(ribbon, climbers.rows_for(ribbon, "legendre"), [tr], [m])
-    run = climbers.simulate(sys_, x_eq(2.0e7), np.zeros(2 * N), tr.arrival_s, 401, rtol=1e-8)
+    run = transit_solve.simulate(sys_, x_eq(2.0e7), np.zeros(2 * N), tr.arrival_s, 401, rtol=1e-8)
     ss = np.linspace(2.0e7, 2.5e7, 6)
     xs = np.array([st @ x_eq(s) for s in ss])
     assert xs[-1] - xs[0] > 3000.0  # the equilibrium path moves the station by 3.5 km

@@ -25,7 +25,7 @@ import numpy as np
 import pytest
 
 import sepipe
-from sepipe.physics import assumed_modes, climbers
+from sepipe.physics import assumed_modes, climbers, transit_solve
 from sepipe.physics.modal import linear_modes
 from sepipe.physics.statics import solve_equilibrium
 from sepipe.physics.transit import Transit
@@ -66,7 +66,7 @@ def test_transit_station_response_matches_the_independent_solver(params):
     q0 = solve_equilibrium(model).q
     transit = Transit(S0, S1, speed_m_s=200.0 / 3.6, ramp_s=600.0)
     system = climbers.TransitSystem(ribbon, climbers.rows_for(ribbon, BASIS), [transit], [M_CLIMBER])
-    run = climbers.simulate(system, q0, np.zeros(ribbon.n), 6 * 3600.0, 37, rtol=1e-10, atol_m=1e-6)
+    run = transit_solve.simulate(system, q0, np.zeros(ribbon.n), 6 * 3600.0, 37, rtol=1e-10, atol_m=1e-6)
     station = ribbon.probes["station"] @ run.q
     # 3 h and 6 h: independent -16044.53 / -14691.53 m, ours -16046.09 / -14690.56 m; the station swings by
     # about 5 km, so 10 m is 2e-3 of the dynamic response (the tolerance is our basis' spread, see above)

@@ -33,7 +33,8 @@ def with_(*changes):
     (["climber.end_km=20000"], "climber.end_km"),  # no trip
     (["climber.ramp_min=400"], "climber.ramp_min"),  # 400 min at 200 km/h = 1333 km of ramps for 1000 km
     (["climber.end_km=30000"], "sim.duration_h"),  # 50 h trip in a 6 h run, not declared
-    (["sim.backend=cyrk"], "sim.backend"),
+    (["sim.solver=RK45"], "sim.solver"),
+    (["sim.backend=cyrk", "model.method=fem"], "sim.backend"),
     (["climber.count=0"], "climber.count"),
 ])
 def test_bad_transit_input_names_the_key(change, key):

@@ -10,8 +10,9 @@ discretization at the material coordinate s (:class:`Rows`). Lagrange's equation
 
 the drive force F_c = m_c (rddot_c - f(r_c)) (N, radial = along the ribbon, MC8), its power P_c = F_c b_c s'
 (W, MC9) and dE/dt = sum_c P_c for the rotating-frame energy E (MC10-MC11). Where j' jumps (the station for
-assumed modes, every node for FEM) the momentum is continuous and qdot jumps (MC12); :func:`simulate`
-splits the integration there and at the profile's breakpoints. SI units throughout.
+assumed modes, every node for FEM) the momentum is continuous and qdot jumps (MC12);
+:func:`sepipe.physics.transit_solve.simulate` splits the integration there and at the profile's breakpoints.
+SI units throughout.
 """
 from __future__ import annotations
 
@@ -22,7 +23,6 @@ import numpy as np
 import scipy.linalg as sla
 import scipy.sparse.linalg as spla
 from numpy.polynomial import legendre as npleg
-from scipy.integrate import solve_ivp
 
 from . import bases, fem
 from .model import Model
@@ -84,6 +84,7 @@ class Rows:
     kinks: np.ndarray
     segment: callable
     jet: callable
+    family: tuple | None = None  # (basis, N, upper_first) of assumed modes: the compiled path packs these
 
 
 def assumed_modes_rows(p: Params, n_modes: int, upper_first: int = 1, basis: str = "sine") -> Rows:
@@ -110,7 +111,8 @@ def assumed_modes_rows(p: Params, n_modes: int, upper_first: int = 1, basis: str
                 np.concatenate([z, up.slopes(xi, N, upper_first)[0] / p.L02]),
                 np.concatenate([z, c_up(xi, N, upper_first)[0] / p.L02**2]))
 
-    return Rows(n=2 * N, kinks=np.array([p.L01]), segment=lambda s: int(s > p.L01), jet=jet)
+    return Rows(n=2 * N, kinks=np.array([p.L01]), segment=lambda s: int(s > p.L01), jet=jet,
+                family=(basis, N, upper_first))
 
 
 def fem_rows(p: Params, n_elements: int) -> Rows:
@@ -220,10 +222,14 @@ class TransitSystem:
     def energy(self, t, q, qdot, segs):
         """Rotating-frame energy E - const (J, MC10): ribbon T + V(q) - V(0), climbers' 1/2 m rdot^2 + m (U(r_c)
         - U(r0(start))), U(r) = -mu/r - Omega^2 r^2 / 2, differences formed without cancellation."""
-        Jc, r, b, rdot, _, _ = self.kinematics(t, q, qdot, segs)
+        _, r, _, rdot, _, _ = self.kinematics(t, q, qdot, segs)
+        return float(self.model.energy(q, qdot) + self.climber_energy(r, rdot))
+
+    def climber_energy(self, r, rdot):
+        """sum_c m_c (rdot_c^2 / 2 + U(r_c) - U(r0(start_c))) (J) for radii r (m) and radial speeds (m/s), (k,)."""
         r_ref = self.model.params.R + self.one * np.array([tr.start_m for tr in self.transits])
         dU = (r - r_ref) * (self.mu / (r * r_ref) - 0.5 * self.om2 * (r + r_ref))
-        return float(self.model.energy(q, qdot) + np.sum(self.m * (0.5 * rdot**2 + dU)))
+        return float(np.sum(self.m * (0.5 * rdot**2 + dU)))
 
     def jump(self, t, q, qdot, old, new):
         """qdot after the climbers pass kinks at time t (pieces old -> new): momentum continuity (MC12).
@@ -238,82 +244,3 @@ class TransitSystem:
             qdot = qdot - self._inverse_A(Jc, Jc[:, c] * self.m[c] * (b_new[c] - b_old[c]) * v[c])
             dW[c] = self.energy(t, q, qdot, segs) - e0
         return qdot, dW
-
-
-@dataclass(frozen=True)
-class TransitRun:
-    """Output of :func:`simulate` on the grid t (s): q, qdot (n, nt) in m, m/s; per climber (k, nt):
-    position s (m), speed (m/s), radius (m), drive force F (N), drive power P (W), cumulative drive work W (J);
-    energy E(t) (J, MC10, E(0) as the reference is up to the caller: E - E[0] = W.sum(0) by MC11)."""
-
-    t: np.ndarray
-    q: np.ndarray
-    qdot: np.ndarray
-    position: np.ndarray
-    speed: np.ndarray
-    radius: np.ndarray
-    force: np.ndarray
-    power: np.ndarray
-    work: np.ndarray
-    energy: np.ndarray
-    events: np.ndarray  # interval boundaries used (s): breakpoints and kink crossings
-    nfev: int
-
-
-def event_times(system: TransitSystem, duration_s: float) -> np.ndarray:
-    """Profile breakpoints and kink crossings of all climbers in (0, duration_s), sorted (s)."""
-    ts = []
-    for tr in system.transits:
-        ts.extend(tr.breakpoints())
-        lo, hi = sorted((tr.start_m, tr.end_m))
-        ts.extend(tr.time_at(s) for s in system.rows.kinks if lo < s < hi)
-    ts = np.unique(np.asarray(ts, dtype=float))
-    return ts[(ts > 0.0) & (ts < duration_s)]
-
-
-def simulate(system: TransitSystem, q0, qdot0, duration_s: float, n_out: int, rtol: float = 1e-9,
-             atol_m: float = 1e-4, atol_J: float = 1e-3) -> TransitRun:
-    """Integrate (MC6) with scipy's DOP853 from (q0, qdot0) at t = 0 and sample ``n_out`` times in [0, duration].
-
-    The drive work W_c (MC9) is integrated with the state. The run is split at :func:`event_times`; at a kink
-    crossing qdot jumps by (MC12) and the kinetic-energy change is added to the crossing climber's work.
-    Tolerances: ``atol_m`` on displacements, atol_m / 100 s on velocities, ``atol_J`` on the work.
-    Raises RuntimeError if the solver fails or returns non-finite values.
-    """
-    n, k = system.model.n, system.m.size
-    t_out = np.linspace(0.0, duration_s, n_out)
-    edges = np.concatenate([[0.0], event_times(system, duration_s), [duration_s]])
-    atol = np.concatenate([np.full(n, atol_m), np.full(n, atol_m * 1e-2), np.full(k, atol_J)])
-    y = np.concatenate([np.asarray(q0, float), np.asarray(qdot0, float), np.zeros(k)])
-    Y, SEG, nfev, segs_prev = np.empty((2 * n + k, n_out)), [None] * n_out, 0, None
-    for i, (ta, tb) in enumerate(zip(edges[:-1], edges[1:])):
-        segs = system.segments(0.5 * (ta + tb))
-        if segs_prev is not None and segs != segs_prev:
-            qdot, dW = system.jump(ta, y[:n], y[n:2 * n], segs_prev, segs)
-            y = np.concatenate([y[:n], qdot, y[2 * n:] + dW])
-        segs_prev = segs
-        last = i == edges.size - 2
-        sel = np.nonzero((t_out >= ta) & ((t_out < tb) | (last & (t_out <= tb))))[0]
-
-        def fun(t, yy, segs=segs):
-            qddot, _, P = system.evaluate(t, yy[:n], yy[n:2 * n], segs)
-            return np.concatenate([yy[n:2 * n], qddot, P])
-
-        t_eval = np.unique(np.append(t_out[sel], tb))  # tb last: the state carried to the next interval
-        sol = solve_ivp(fun, (ta, tb), y, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
-        if sol.status != 0 or not np.all(np.isfinite(sol.y)) or sol.y.shape[1] != t_eval.size:
-            raise RuntimeError(f"integration failed (DOP853, rtol={rtol:g}) in [{ta:g}, {tb:g}] s: {sol.message}")
-        nfev += int(sol.nfev)
-        Y[:, sel] = sol.y[:, :sel.size]
-        for j in sel:
-            SEG[j] = segs
-        y = sol.y[:, -1]
-    q, qdot, W = Y[:n], Y[n:2 * n], Y[2 * n:]
-    s, v = (np.array([getattr(tr, f)(t_out) for tr in system.transits]) for f in ("position", "speed"))
-    F, P, r, E = np.empty((k, n_out)), np.empty((k, n_out)), np.empty((k, n_out)), np.empty(n_out)
-    for j in range(n_out):
-        _, F[:, j], P[:, j] = system.evaluate(t_out[j], q[:, j], qdot[:, j], SEG[j])
-        r[:, j] = system.kinematics(t_out[j], q[:, j], qdot[:, j], SEG[j])[1]
-        E[j] = system.energy(t_out[j], q[:, j], qdot[:, j], SEG[j])
-    return TransitRun(t=t_out, q=q, qdot=qdot, position=s, speed=v, radius=r, force=F, power=P, work=W,
-                      energy=E, events=edges[1:-1], nfev=nfev)

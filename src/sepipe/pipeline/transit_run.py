@@ -16,7 +16,7 @@ import numpy as np
 import xarray as xr
 from omegaconf import DictConfig
 
-from ..physics import climbers
+from ..physics import climbers, transit_solve
 from ..physics.integrate import Trajectory
 from ..physics.modal import linear_modes
 from ..physics.params import HOUR, KM
@@ -44,9 +44,9 @@ def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
     else:
         q0 = np.zeros(model.n)
     n_out = int(round(s.duration_h * 60.0 / s.output_step_min)) + 1
-    run = climbers.simulate(system, q0, np.zeros(model.n), s.duration_h * HOUR, n_out, rtol=s.rtol,
-                            atol_m=s.atol_m)
-    traj = Trajectory(run.t, run.q, run.qdot, run.nfev, "scipy DOP853 (moving climbers, sepipe.physics.climbers)")
+    run = transit_solve.simulate(system, q0, np.zeros(model.n), s.duration_h * HOUR, n_out, rtol=s.rtol,
+                                 atol_m=s.atol_m, backend=s.backend)
+    traj = Trajectory(run.t, run.q, run.qdot, run.nfev, f"{run.integrator} (moving climbers)")
     energy = run.energy - run.energy[0]  # ribbon and climbers (MC10); its change is the drive work (MC11)
     work = run.work.sum(axis=0)
     ds = run_dataset(cfg, model, eq, linear_modes(model, eq.q, cfg.model.n_linear_modes), traj, energy=run.energy)

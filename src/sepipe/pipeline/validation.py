@@ -90,9 +90,8 @@ def validate_transit(cfg: DictConfig) -> None:
     if ramp_km > distance_km:
         raise ValueError(f"climber.ramp_min: ramps of {c.ramp_min:g} min at {c.speed_km_h:g} km/h need a trip of "
                          f"at least {ramp_km:.1f} km (got {distance_km:.1f} km)")
-    if s.backend == "cyrk" or s.solver != "DOP853":
-        raise ValueError(f"sim.backend: a transit integrates with scipy's DOP853 (backend auto or scipy, solver "
-                         f"DOP853; got {s.backend}, {s.solver})")
+    if s.solver != "DOP853":
+        raise ValueError(f"sim.solver: a transit integrates with DOP853 (got {s.solver})")
     if s.initial_station_offset_km != 0.0:
         raise ValueError("sim.initial_station_offset_km: must be 0 with climber.motion=transit")
     end_h = max(tr.arrival_s for tr in transits(cfg)) / 3600.0

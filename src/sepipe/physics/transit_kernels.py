@@ -1,0 +1,166 @@
+"""Compiled right-hand side of the moving-climber equations (MC6)-(MC9), for assumed-modes ribbons (numba).
+
+The same equations as :meth:`sepipe.physics.climbers.TransitSystem.evaluate`, written without Python objects so
+that CyRK's DOP853 can call them: the rows j, j', j'' of the basis at the climbers' positions are evaluated
+inside the kernel from a packed description (:func:`pack_rows`): per segment, either the sine family
+(wavenumbers) or a Legendre series (coefficients of psi, d psi/d eta, d^2 psi/d eta^2 in P_0..P_D of
+x = 2 eta - 1) with the optional log-radius map eta(xi) of ``legendre_log``. Within one integration interval
+every climber moves with constant acceleration (the interval ends at every breakpoint of its profile), so its
+motion is passed as (t_a, s_a, v_a, acc): s(t) = s_a + v_a (t - t_a) + acc (t - t_a)^2 / 2. SI units.
+"""
+from __future__ import annotations
+
+import numba
+import numpy as np
+from numpy.polynomial import legendre as npleg
+
+SINE, LEGENDRE = 0, 1
+
+
+def _legendre_series(n_modes: int, first: int, degree: int) -> np.ndarray:
+    """Coefficients (3, degree + 1, N) of psi_k, d psi_k / d eta, d^2 psi_k / d eta^2 (bases.py's legendre
+    family) as Legendre series in x = 2 eta - 1 (d / d eta = 2 d / dx)."""
+    C = np.zeros((3, degree + 1, n_modes))
+    for col, k in enumerate(range(first, first + n_modes)):
+        c = np.zeros(k + 1)
+        if k == 1:
+            c[:2] = 0.5  # psi_1 = eta = (1 + x) / 2
+        else:
+            c[k], c[k - 2] = 1.0, -1.0
+            c /= np.sqrt(2.0 * (2 * k - 1))
+        for d in range(3):
+            C[d, :c.size, col] = c
+            c = 2.0 * npleg.legder(c) if c.size > 1 else np.zeros(1)
+    return C
+
+
+def pack_rows(basis: str, n_modes: int, first: int, radius_ratio_lower: float):
+    """The packed rows of an assumed-modes ribbon (family ``basis``, N per segment, upper functions from
+    ``first``): kind (2,) int, beta (2,) (0: no log map), wavenumbers (2, N), coefficients (2, 3, D + 1, N),
+    end values of the lower functions (N,)."""
+    top = first + n_modes
+    kind = np.full(2, SINE if basis == "sine" else LEGENDRE, dtype=np.int64)
+    beta = np.array([radius_ratio_lower - 1.0 if basis == "legendre_log" else 0.0, 0.0])
+    wav = np.array([(np.arange(1, 1 + n_modes) - 0.5) * np.pi, (np.arange(first, top) - 0.5) * np.pi])
+    coef = np.zeros((2, 3, top + 1, n_modes))
+    end = np.zeros(n_modes)
+    if basis == "sine":
+        end[:] = (-1.0) ** np.arange(n_modes)
+    else:
+        coef[0] = _legendre_series(n_modes, 1, top)
+        coef[1] = _legendre_series(n_modes, first, top)
+        end[0] = 1.0
+    return kind, beta, wav, coef, end
+
+
+@numba.njit(cache=True)
+def _family(kind, beta, wav, coef, xi, v, dv, ddv):
+    """psi, d psi / d xi, d^2 psi / d xi^2 of one segment's family at xi, written into v, dv, ddv (N,)."""
+    n = v.size
+    if kind == SINE:
+        for i in range(n):
+            a = wav[i]
+            sv = np.sin(a * xi)
+            v[i], dv[i], ddv[i] = sv, a * np.cos(a * xi), -a * a * sv
+        return
+    if beta > 0.0:
+        lg = np.log1p(beta)
+        eta = np.log1p(beta * xi) / lg
+        e1 = beta / ((1.0 + beta * xi) * lg)
+        e2 = -e1 * beta / (1.0 + beta * xi)
+    else:
+        eta, e1, e2 = xi, 1.0, 0.0
+    x = 2.0 * eta - 1.0
+    D = coef.shape[1]
+    P = np.empty(D)
+    P[0] = 1.0
+    if D > 1:
+        P[1] = x
+    for m in range(1, D - 1):
+        P[m + 1] = ((2 * m + 1) * x * P[m] - m * P[m - 1]) / (m + 1)
+    for i in range(n):
+        a = b = c = 0.0
+        for m in range(D):
+            a += coef[0, m, i] * P[m]
+            b += coef[1, m, i] * P[m]
+            c += coef[2, m, i] * P[m]
+        v[i], dv[i], ddv[i] = a, b * e1, c * e1 * e1 + b * e2
+
+
+@numba.njit(cache=True)
+def jet(s, seg, kind, beta, wav, coef, end, L01, L02):
+    """Rows j, j', j'' (2N,) at the unstretched coordinate s (m) on piece ``seg`` (0 lower, 1 upper), as
+    :func:`sepipe.physics.climbers.assumed_modes_rows`."""
+    N = end.size
+    j, dj, ddj = np.zeros(2 * N), np.zeros(2 * N), np.zeros(2 * N)
+    v, dv, ddv = np.empty(N), np.empty(N), np.empty(N)
+    if seg == 0:
+        _family(kind[0], beta[0], wav[0], coef[0], s / L01, v, dv, ddv)
+        j[:N], dj[:N], ddj[:N] = v, dv / L01, ddv / (L01 * L01)
+    else:
+        _family(kind[1], beta[1], wav[1], coef[1], (s - L01) / L02, v, dv, ddv)
+        j[:N], j[N:], dj[N:], ddj[N:] = end, v, dv / L02, ddv / (L02 * L02)
+    return j, dj, ddj
+
+
+@numba.njit(cache=True)
+def evaluate(t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, F, P, rc, rdot):
+    """qddot (MC6), drive force F (N, MC8), power P (W, MC9), radius r_c and rdot_c of every climber at (t, y);
+    written into qdd (n,) and F, P, rc, rdot (k,). geo = (L01, L02, R, 1 + eps0, Omega^2, mu)."""
+    n, k = b.size, m.size
+    L01, L02, R, one, om2, mu = geo[0], geo[1], geo[2], geo[3], geo[4], geo[5]
+    q, qd = y[:n].copy(), y[n:2 * n].copy()  # contiguous, whatever layout the solver passes
+    r = r0 + J @ q
+    X = A @ (w * (om2 * r - mu / (r * r))) - b - C @ q
+    JT = np.empty((k, n))
+    u, v_c, b_c = np.empty(k), np.empty(k), np.empty(k)
+    a_tr, f_c = np.empty(k), np.empty(k)
+    for c in range(k):
+        tau = t - prof[c, 0]
+        s = prof[c, 1] + prof[c, 2] * tau + 0.5 * prof[c, 3] * tau * tau
+        v = prof[c, 2] + prof[c, 3] * tau
+        j, dj, ddj = jet(s, seg[c], kind, beta, wav, coef, end, L01, L02)
+        JT[c] = j
+        rc[c] = R + one * s + j @ q  # (MC2)
+        b_c[c] = one + dj @ q
+        rdot[c] = j @ qd + b_c[c] * v  # (MC3)
+        a_tr[c] = 2.0 * v * (dj @ qd) + v * v * (ddj @ q) + b_c[c] * prof[c, 3]  # (MC5)
+        f_c[c] = om2 * rc[c] - mu / (rc[c] * rc[c])
+        u[c] = m[c] * (f_c[c] - a_tr[c])
+        v_c[c] = v
+    Jc = np.ascontiguousarray(JT.T)
+    Z = Minv @ Jc
+    X += Z @ u
+    S = Jc.T @ Z
+    for c in range(k):
+        S[c, c] += 1.0 / m[c]
+    qdd[:] = X - Z @ np.linalg.solve(S, Jc.T @ X)  # Woodbury: (M + Jc diag(m) Jc^T)^-1
+    for c in range(k):
+        F[c] = m[c] * (JT[c] @ qdd + a_tr[c] - f_c[c])
+        P[c] = F[c] * b_c[c] * v_c[c]
+
+
+@numba.njit(cache=True)
+def rhs_inplace(dy, t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo):
+    """y' for y = (q, qdot, W) (m, m/s, J) into ``dy``: (qdot, qddot, P)."""
+    n, k = b.size, m.size
+    qdd, F, P, rc, rdot = np.empty(n), np.empty(k), np.empty(k), np.empty(k), np.empty(k)
+    evaluate(t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, F, P, rc, rdot)
+    dy[:n] = y[n:2 * n]
+    dy[n:2 * n] = qdd
+    dy[2 * n:] = P
+
+
+@numba.njit(cache=True)
+def outputs(ts, Y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo):
+    """F, P, r_c, rdot_c (k, len(ts)) at the samples ts (s) of the states Y (2n + k, len(ts))."""
+    n, k = b.size, m.size
+    out = np.empty((4, k, ts.size))
+    qdd, F, P, rc, rdot = np.empty(n), np.empty(k), np.empty(k), np.empty(k), np.empty(k)
+    y = np.empty(Y.shape[0])
+    for i in range(ts.size):
+        y[:] = Y[:, i]
+        evaluate(ts[i], y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav,
+                 coef, end, geo, qdd, F, P, rc, rdot)
+        out[0, :, i], out[1, :, i], out[2, :, i], out[3, :, i] = F, P, rc, rdot
+    return out
