@@ -66,6 +66,28 @@ def bench_modes(overrides: list[str]) -> dict:
     return {"config": " ".join(overrides), "wall_ms": 1e3 * wall, "first_period_h": float(mo.period[0] / 3600)}
 
 
+def bench_transit() -> dict:
+    """Issue 10's target: a 1 t climber ground to GEO at 200 km/h (the thesis preset, about 7.4 days) at N = 10
+    (sine), compiled path (sim.backend=auto), 10-minute samples; error of the station against rtol 1e-12."""
+    from sepipe.physics import climbers, transit_solve
+    from sepipe.physics.transit import Transit
+    from sepipe.pipeline.parameters import to_params
+
+    p = to_params(sepipe.compose(["constants=thesis"])).with_(m_e=0.0)
+    model = build_model(sepipe.compose(["constants=thesis", "model.n_modes=10"]), p)
+    trip = Transit(0.0, p.L01, 200 / 3.6, 600.0)
+    system = climbers.TransitSystem(model, climbers.rows_for(model, "sine"), [trip], [1000.0])
+    z, T = np.zeros(model.n), trip.arrival_s
+    n_out = int(T // 600) + 1
+    wall, run = timed(lambda: transit_solve.simulate(system, z, z, T, n_out), repeat=3)
+    ref = transit_solve.simulate(system, z, z, T, n_out, rtol=1e-12, atol_m=1e-7)
+    station = model.probes["station"]
+    return {"duration_days": T / DAY, "n_modes": 10, "wall_s": wall, "integrator": run.integrator,
+            "rhs_evaluations": run.nfev,
+            "station_error_m": float(np.abs(station @ (run.q - ref.q)).max()),
+            "station_peak_m": float(np.abs(station @ ref.q).max())}
+
+
 def bench_pipeline() -> dict:
     """Full `snakemake -j2` from clean in a temporary copy of the workflow."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -108,6 +130,7 @@ def main(argv=None) -> dict:
         "commit": git_commit()[:12],
         "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
         "simulation_24h": [bench_simulation(n) for n in (5, 10, 20, 40)],
+        "transit_ground_to_geo": bench_transit(),
         "modes": [bench_modes(o) for o in (["model.n_modes=5"], ["model.n_modes=40"],
                                            ["model.method=fem", "model.n_elements=500"],
                                            ["model.method=fem", "model.n_elements=3000"])],

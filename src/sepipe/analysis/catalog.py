@@ -17,6 +17,7 @@ from ..pipeline.files import atomic_output
 from ..pipeline.provenance import provenance
 from ..pipeline.runner import run_case
 from .metrics import run_metrics
+from .transit_metrics import transit_metrics
 
 PARAMETERS = {  # column -> dotted config key
     "preset": "constants.name",
@@ -30,6 +31,12 @@ PARAMETERS = {  # column -> dotted config key
     "climber_position_km": "climber.position_km",
     "climber_radial_inertia": "climber.radial_inertia",
     "climber_motion": "climber.motion",
+    "climber_start_km": "climber.start_km",
+    "climber_end_km": "climber.end_km",
+    "climber_speed_km_h": "climber.speed_km_h",
+    "climber_depart_h": "climber.depart_h",
+    "climber_count": "climber.count",
+    "climber_spacing_h": "climber.spacing_h",
     "initial": "sim.initial",
     "initial_station_offset_km": "sim.initial_station_offset_km",
     "initial_shape": "sim.initial_shape",
@@ -41,7 +48,8 @@ PARAMETERS = {  # column -> dotted config key
 }
 
 
-UNITS = {"_km": "km", "_h": "h", "_t": "t", "_kg": "kg", "_m": "m", "_pct": "%"}
+UNITS = {"_km_h": "km/h", "_km": "km", "_h": "h", "_t": "t", "_kg": "kg", "_m": "m", "_pct": "%", "_kN": "kN",
+         "_kW": "kW", "_GJ": "GJ"}  # first matching suffix wins
 
 
 def _get(cfg: dict, dotted: str):
@@ -58,6 +66,7 @@ def row(path: Path, ds: xr.Dataset | None = None) -> dict:
     out.update({col: _get(cfg, key) for col, key in PARAMETERS.items()})
     out["counterweight_mass_t"] = ds.attrs["counterweight_mass_t"]
     out.update(run_metrics(ds))
+    out.update(transit_metrics(ds))
     out["n_coordinates"] = ds.attrs["n_coordinates"]
     out["energy_drift_relative"] = ds.attrs["energy_drift_relative"]
     out["rhs_evaluations"] = ds.attrs["rhs_evaluations"]

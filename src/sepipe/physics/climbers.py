@@ -16,11 +16,12 @@ SI units throughout.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
 import scipy.linalg as sla
+import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from numpy.polynomial import legendre as npleg
 
@@ -167,8 +168,8 @@ class TransitSystem:
         p = model.params
         L0 = p.L0
         for tr in self.transits:
-            if not (0.0 < min(tr.start_m, tr.end_m) and max(tr.start_m, tr.end_m) < L0):
-                raise ValueError(f"transit: start and end must lie in (0, {L0:g}) m, on the unstretched ribbon")
+            if not (0.0 <= min(tr.start_m, tr.end_m) and max(tr.start_m, tr.end_m) <= L0 * (1 + 1e-12)):
+                raise ValueError(f"transit: start and end must lie in [0, {L0:g}] m, on the unstretched ribbon")
         self.one, self.om2, self.mu = 1.0 + p.eps0, p.Omega**2, p.mu
         if model.sparse:
             lu = spla.splu(model.M.tocsc())
@@ -230,6 +231,17 @@ class TransitSystem:
         r_ref = self.model.params.R + self.one * np.array([tr.start_m for tr in self.transits])
         dU = (r - r_ref) * (self.mu / (r * r_ref) - 0.5 * self.om2 * (r + r_ref))
         return float(np.sum(self.m * (0.5 * rdot**2 + dU)))
+
+    def parked(self, positions, segs=None) -> Model:
+        """The ribbon with the climbers held at ``positions`` (m) as point masses (radial inertia included):
+        its equilibrium is the quasi-static state of the transit (:func:`sepipe.physics.statics.solve_equilibrium`)."""
+        m = self.model
+        segs = [self.rows.segment(s) for s in positions] if segs is None else segs
+        rows = np.array([self.rows.jet(s, g)[0] for s, g in zip(positions, segs)])
+        J = sp.vstack([m.J, sp.csr_matrix(rows)]).tocsr() if m.sparse else np.vstack([m.J, rows])
+        r0 = np.concatenate([m.r0, m.params.R + self.one * np.asarray(positions, dtype=float)])
+        return replace(m, w=np.concatenate([m.w, self.m]), r0=r0, J=J,
+                       inertial=np.concatenate([m.inertial, np.ones(len(rows), dtype=bool)]))
 
     def jump(self, t, q, qdot, old, new):
         """qdot after the climbers pass kinks at time t (pieces old -> new): momentum continuity (MC12).

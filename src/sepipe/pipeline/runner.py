@@ -18,7 +18,11 @@ def member_label(key: str, value) -> str:
 
 
 def sweep_members(cfg: DictConfig) -> list[tuple[str, list[str]]]:
-    """(label, overrides) for every member of the case's sweep; a case without a sweep has one, ``run``."""
+    """(label, overrides) for every member of the case's sweep (``sweep.members`` if given, else one per value of
+    ``sweep.key``); a case without a sweep has one, ``run``."""
+    members = dict(cfg.sweep.get("members") or {})
+    if members:
+        return [(str(label), [str(o) for o in overrides]) for label, overrides in members.items()]
     key, values = cfg.sweep["key"], list(cfg.sweep["values"])
     if not key or not values:
         return [("run", [])]

@@ -9,7 +9,7 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, field
 from enum import Enum
-from typing import Any, List, Optional
+from typing import Any, Dict, List, Optional
 
 from hydra.core.config_store import ConfigStore
 from omegaconf import OmegaConf
@@ -34,6 +34,13 @@ class Basis(str, Enum):
 class Motion(str, Enum):
     static = "static"  # the thesis' climber at climber.position_km
     transit = "transit"  # climbers moving from climber.start_km to climber.end_km (sepipe.physics.climbers)
+
+
+class Place(str, Enum):
+    """Named points of the ribbon for ``climber.start_at`` / ``end_at`` (unstretched coordinates 0, L01, L0)."""
+    ground = "ground"
+    station = "station"
+    counterweight = "counterweight"
 
 
 class Initial(str, Enum):
@@ -88,6 +95,10 @@ class ClimberConfig:
     # both ends, departure of the first climber, rest at the end; `count` climbers leave `spacing_h` apart
     start_km: float = 20000.0
     end_km: float = 30000.0
+    # a named point instead of start_km / end_km (ground | station | counterweight); compose() writes the
+    # coordinate into start_km / end_km, so a stored config always carries the number
+    start_at: Optional[Place] = None
+    end_at: Optional[Place] = None
     speed_km_h: float = 200.0
     ramp_min: float = 10.0
     depart_h: float = 0.0
@@ -121,12 +132,18 @@ class SimConfig:
     rtol: float = 1e-9
     atol_m: float = 1e-4
     stress_margin: float = 0.1  # flag a run whose ribbon stress exceeds (1 + margin) E eps0
+    # transit: run until the last climber has arrived (and dwelt) plus this many hours; compose() writes the
+    # total into duration_h (null: duration_h as given)
+    after_arrival_h: Optional[float] = None
 
 
 @dataclass
 class SweepConfig:
     key: Optional[str] = None  # a dotted config key swept by the pipeline
     values: List[Any] = field(default_factory=list)
+    # or named members, label -> Hydra overrides (e.g. ascend: [climber.start_at=station, ...]); used when
+    # non-empty, instead of key / values
+    members: Dict[str, List[str]] = field(default_factory=dict)
 
 
 @dataclass

@@ -1,13 +1,14 @@
 """Range checks of every config key, before any computation: ValueError naming the key and its range."""
 from __future__ import annotations
 
+import numpy as np
 from omegaconf import DictConfig
 
 from ..physics.integrate import BACKENDS, CYRK_NEEDS
 from ..physics.params import KM, check_range
 from ..physics.transit import Transit
-from .parameters import geometry_checks, unstretched_length_km
-from .schema import SOLVERS, Method, Motion
+from .parameters import geometry_checks, to_params, unstretched_length_km
+from .schema import SOLVERS, Method, Motion, Place
 
 
 def _check(key: str, value, lo=None, hi=None, lo_open=False):
@@ -59,6 +60,32 @@ def validate(cfg: DictConfig) -> None:
         validate_transit(cfg)
 
 
+def derive(cfg: DictConfig) -> None:
+    """Write the derived transit settings into ``cfg`` (before :func:`validate`): ``climber.start_at`` /
+    ``end_at`` into ``start_km`` / ``end_km`` (ground 0, station L01, counterweight L0, unstretched), and
+    ``sim.after_arrival_h`` into ``sim.duration_h`` (last arrival + dwell + after_arrival_h)."""
+    c, s = cfg.climber, cfg.sim
+    transit = Motion(c.motion) is Motion.transit
+    for key in ("start_at", "end_at", "after_arrival_h"):
+        node = s if key == "after_arrival_h" else c
+        if node[key] is not None and not transit:
+            raise ValueError(f"{'sim' if node is s else 'climber'}.{key}: only with climber.motion=transit")
+    if not transit:
+        return
+    if c.start_at is not None or c.end_at is not None:
+        p = to_params(cfg)
+        where = {Place.ground: 0.0, Place.station: p.L01 / KM, Place.counterweight: p.L0 / KM}
+        for key in ("start", "end"):
+            if c[f"{key}_at"] is not None:
+                c[f"{key}_km"] = where[Place(c[f"{key}_at"])]
+    if s.after_arrival_h is not None:
+        _check("sim.after_arrival_h", s.after_arrival_h, 0.0, 1.0e5)
+        _check("sim.output_step_min", s.output_step_min, 0.0, 1.0e4, lo_open=True)
+        _check_trip(cfg)
+        last_min = max(tr.finish_s for tr in transits(cfg)) / 60.0 + s.after_arrival_h * 60.0
+        s.duration_h = float(np.ceil(last_min / s.output_step_min - 1e-9) * s.output_step_min / 60.0)
+
+
 def transits(cfg: DictConfig) -> list[Transit]:
     """The climbers' motions of ``cfg.climber`` (SI): ``count`` transits departing ``spacing_h`` apart."""
     c = cfg.climber
@@ -67,21 +94,21 @@ def transits(cfg: DictConfig) -> list[Transit]:
             for k in range(int(c.count))]
 
 
-def validate_transit(cfg: DictConfig) -> None:
-    """Checks of ``climber.motion=transit``: on the ribbon, moving, ramps that fit, a trip within the run."""
-    c, s = cfg.climber, cfg.sim
+def _check_trip(cfg: DictConfig) -> None:
+    """The climbers' trip alone: mass, on the ribbon, moving, ramps that fit (before a Transit is built)."""
+    c = cfg.climber
     if c.mass_kg <= 0.0:
         raise ValueError(f"climber.mass_kg: a transit needs a climber mass > 0 kg (got {c.mass_kg:g})")
     L0_km = unstretched_length_km(cfg)
     for key in ("start_km", "end_km"):
-        if not (0.0 < c[key] < L0_km):
-            raise ValueError(f"climber.{key}: must be in (0, {L0_km:.1f}) km, on the unstretched ribbon "
+        if not (0.0 <= c[key] <= L0_km + 1e-9):
+            raise ValueError(f"climber.{key}: must be in [0, {L0_km:.1f}] km, on the unstretched ribbon "
                              f"(got {c[key]:g})")
     if c.start_km == c.end_km:
         raise ValueError(f"climber.end_km: must differ from climber.start_km = {c.start_km:g} km")
     _check("climber.speed_km_h", c.speed_km_h, 0.0, 1.0e5, lo_open=True)
-    _check("climber.ramp_min", c.ramp_min, 0.0, 1.0e6)
-    _check("climber.depart_h", c.depart_h, 0.0, s.duration_h)
+    _check("climber.ramp_min", c.ramp_min, 0.0, 1.0e6, lo_open=True)
+    _check("climber.depart_h", c.depart_h, 0.0, 1.0e5)
     _check("climber.dwell_h", c.dwell_h, 0.0, 1.0e5)
     _check("climber.count", c.count, 1, 100)
     _check("climber.spacing_h", c.spacing_h, 0.0, 1.0e5)
@@ -90,6 +117,13 @@ def validate_transit(cfg: DictConfig) -> None:
     if ramp_km > distance_km:
         raise ValueError(f"climber.ramp_min: ramps of {c.ramp_min:g} min at {c.speed_km_h:g} km/h need a trip of "
                          f"at least {ramp_km:.1f} km (got {distance_km:.1f} km)")
+
+
+def validate_transit(cfg: DictConfig) -> None:
+    """Checks of ``climber.motion=transit``: on the ribbon, moving, ramps that fit, a trip within the run."""
+    c, s = cfg.climber, cfg.sim
+    _check_trip(cfg)
+    _check("climber.depart_h", c.depart_h, 0.0, s.duration_h)
     if s.solver != "DOP853":
         raise ValueError(f"sim.solver: a transit integrates with DOP853 (got {s.solver})")
     if s.initial_station_offset_km != 0.0:
