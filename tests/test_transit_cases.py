@@ -66,3 +66,23 @@ def test_pair_spacings_run_from_zero_to_one_period_through_half(first_period_h):
 def test_bad_derived_settings_name_the_key(change, key):
     with pytest.raises(ValueError, match=key.replace(".", r"\.")):
         sepipe.compose(["constants=thesis", *change])
+
+
+def test_command_line_runs_until_after_the_arrival(tmp_path):
+    """sepipe-run applies sim.after_arrival_h like compose (the Hydra app validates its own config)."""
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    import xarray as xr
+
+    out = tmp_path / "t.nc"
+    args = ["constants=thesis", "case=transit_speed", "model.n_modes=2", "climber.start_at=null",
+            "climber.start_km=33000", "sim.after_arrival_h=2", f"output={out}"]
+    exe = shutil.which("sepipe-run", path=str(Path(sys.executable).parent)) or "sepipe-run"
+    res = subprocess.run([exe, *args], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr[-2000:]
+    ds = xr.load_dataset(out)
+    arrival_h = 1617.0 / 200.0 + 10.0 / 60.0  # 34617 - 33000 km at 200 km/h, plus the ramps
+    assert float(ds.time[-1]) == pytest.approx(arrival_h + 2.0, abs=10.0 / 60.0)

@@ -10,7 +10,7 @@ from hydra import initialize_config_dir
 from omegaconf import DictConfig, OmegaConf
 
 from . import schema  # noqa: F401  (registers the schema in Hydra's ConfigStore)
-from .validation import derive, validate
+from .validation import validate
 
 
 def conf_dir() -> Path:
@@ -26,12 +26,11 @@ def conf_dir() -> Path:
 def compose(overrides: list[str] | None = None, config_name: str = "config") -> DictConfig:
     """Compose ``conf/config.yaml`` with Hydra overrides, e.g. ``["constants=thesis", "station.mass_t=50"]``.
 
-    Derived settings (``climber.start_at`` / ``end_at``, ``sim.after_arrival_h``) are written into the config
-    first. Raises ValueError (naming the key) on out-of-range values; Hydra raises on unknown keys and types.
+    :func:`~sepipe.pipeline.validation.validate` writes the derived settings (``climber.start_at`` / ``end_at``,
+    ``sim.after_arrival_h``) into the config first. Raises ValueError (naming the key) on out-of-range values; Hydra raises on unknown keys and types.
     """
     with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
         cfg = _hydra_compose(config_name=config_name, overrides=list(overrides or []))
-    derive(cfg)
     validate(cfg)
     return cfg
 

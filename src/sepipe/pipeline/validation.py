@@ -16,7 +16,10 @@ def _check(key: str, value, lo=None, hi=None, lo_open=False):
 
 
 def validate(cfg: DictConfig) -> None:
-    """Range checks of every key, before any computation. Raises ValueError naming the key."""
+    """Range checks of every key, before any computation. Raises ValueError naming the key.
+
+    Writes the derived transit settings into ``cfg`` on the way (:func:`derive`; idempotent), so that every
+    entry point (``compose``, ``sepipe-run``, the API) sees the same numbers."""
     c = cfg.constants
     for key in ("earth_radius_km", "mu_km3_s2", "day_h", "char_height_km", "area_max_mm2",
                 "youngs_modulus_gpa"):
@@ -37,6 +40,9 @@ def validate(cfg: DictConfig) -> None:
         _check("model.n_quad", m.n_quad, m.n_modes + 4, 100000)
     _check("model.n_xi", m.n_xi, 2, 10000)
     _check("model.n_linear_modes", m.n_linear_modes, 1, 1000)
+    # geometry: needs the derived GEO radius, so it is checked on the SI parameters
+    geometry_checks(cfg)
+    derive(cfg)  # climber.start_at / end_at and sim.after_arrival_h written into the keys checked below
     s = cfg.sim
     _check("sim.duration_h", s.duration_h, 0.0, 24.0 * 365, lo_open=True)
     _check("sim.output_step_min", s.output_step_min, 0.0, s.duration_h * 60.0, lo_open=True)
@@ -54,8 +60,6 @@ def validate(cfg: DictConfig) -> None:
     if s.solver not in SOLVERS:
         raise ValueError(f"sim.solver: must be one of {', '.join(SOLVERS)} (got {s.solver!r})")
     _check("sim.stress_margin", s.stress_margin, 0.0, 10.0)
-    # geometry: needs the derived GEO radius, so it is checked on the SI parameters
-    geometry_checks(cfg)
     if Motion(cfg.climber.motion) is Motion.transit:
         validate_transit(cfg)
 
