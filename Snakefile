@@ -10,6 +10,7 @@ include: "rules/simulate.smk"
 include: "rules/tables.smk"
 include: "rules/figures.smk"
 include: "rules/report.smk"
+include: "rules/studies.smk"
 
 
 rule all:
@@ -20,3 +21,5 @@ rule all:
         expand(rules.plot_convergence.output, preset=PRESETS),
         rules.plot_design_figures.output,
         rules.make_report.output,
+        rules.plot_transit.output,
+        rules.make_studies_report.output,

@@ -18,8 +18,13 @@ SWEEP_VALUES = dict(config["sweep_values"] or {})  # case -> sweep values to run
 ANALYSIS = config["analysis"]
 # presets with their own constants, for the design figures (thesis_printed shares the thesis' constants)
 DESIGN_PRESETS = [p for p in config.get("design_presets") or PRESETS if p in PRESETS]
+TRANSIT = config["studies"]["transit"]
+TRANSIT_CASES = list(TRANSIT["cases"])
+STUDY_RUNS = [(TRANSIT["preset"], case) for case in TRANSIT_CASES]  # (preset, case) beyond PRESETS x CASES
 _missing = [f"presets: {p} (no conf/constants/{p}.yaml)" for p in PRESETS if not Path(f"conf/constants/{p}.yaml").is_file()]
 _missing += [f"cases: {c} (no conf/case/{c}.yaml)" for c in CASES if not Path(f"conf/case/{c}.yaml").is_file()]
+_missing += [f"studies: {p}, {c} (no conf/constants/{p}.yaml or conf/case/{c}.yaml)" for p, c in STUDY_RUNS
+             if not (Path(f"conf/constants/{p}.yaml").is_file() and Path(f"conf/case/{c}.yaml").is_file())]
 if _missing:
     raise WorkflowError(f"workflow/pipeline.yaml: {'; '.join(_missing)}")
 PY = sys.executable  # the interpreter for shell: rules, never a bare `python` from PATH
@@ -48,7 +53,8 @@ ANALYSIS_CODE = code("analysis")
 RENDERING_CODE = code("rendering")
 FORENSICS_CODE = code("forensics")
 # metric extraction is its own rule: editing it re-extracts without re-simulating
-METRICS_CODE = ["src/sepipe/analysis/metrics.py", "src/sepipe/analysis/catalog.py"]
+METRICS_CODE = ["src/sepipe/analysis/metrics.py", "src/sepipe/analysis/catalog.py",
+                "src/sepipe/analysis/transit_metrics.py"]
 
 FIGURES = [f"4_{k:02d}" for k in range(1, 15)]
 TABLES = ["table_4_1", "table_4_2", "table_4_3", "table_4_4", "design"]
@@ -58,9 +64,20 @@ TABLE_FILES = expand("data/tables/{preset}/{table}.{ext}", preset=PRESETS, table
                      ext=["csv", "md"])
 
 
+def overrides_for(wildcards):
+    """The Hydra overrides of one (preset, case): the global ones, then the study's."""
+    study = TRANSIT["overrides"] if wildcards.case in TRANSIT_CASES else []
+    return OVERRIDES + list(study)
+
+
+def metrics_of(runs):
+    """The per-case metrics tables of (preset, case) pairs."""
+    return [f"data/metrics/{p}/{c}.csv" for p, c in runs]
+
+
 wildcard_constraints:
-    preset="|".join(PRESETS),
-    case="|".join(CASES),
+    preset="|".join(sorted(set(PRESETS) | {p for p, _ in STUDY_RUNS})),
+    case="|".join(sorted(set(CASES) | set(TRANSIT_CASES))),
 
 
 localrules: all, extract_metrics, collect_catalog, make_tables

@@ -14,7 +14,7 @@ rule simulate_case:
     log:
         "logs/simulate_case/{preset}/{case}.log",
     params:
-        overrides=OVERRIDES,
+        overrides=overrides_for,
         values=lambda wc: SWEEP_VALUES.get(wc.case),
     script:
         "../workflow/scripts/simulate_case.py"
@@ -36,6 +36,7 @@ rule extract_metrics:
 rule collect_catalog:
     input:
         expand(rules.extract_metrics.output.csv, preset=PRESETS, case=CASES),
+        metrics_of(STUDY_RUNS),
     output:
         "data/catalog.csv",
         "data/catalog.nc",

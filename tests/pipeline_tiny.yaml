@@ -9,6 +9,16 @@ sweep_values:
   convergence: [1, 2, 3]
   convergence_legendre: [1, 2, 3]
   convergence_fem: [25, 50]
+  transit_speed: [500.0]
+  transit_mass: [1000.0]
+  transit_upper: [descend]
+  transit_departure: [0.0, 2.877]
+  transit_pair: [0.0, 2.877]
+# the transit study on short trips: 3000 km below the station (upper ribbon: 1000 km below the counterweight)
+studies:
+  transit:
+    preset: thesis
+    overrides: [climber.start_at=null, climber.start_km=31617, sim.after_arrival_h=6]
 analysis:
   convergence:
     fem_modes_elements: [100, 200]

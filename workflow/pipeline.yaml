@@ -12,6 +12,12 @@ cases: [baseline, station_mass, counterweight_mass, climber_mass, climber_positi
 overrides: []
 # case -> the sweep values to run, a subset of the case's sweep.values (empty: every member)
 sweep_values: {}
+# studies beyond the thesis (report/STUDIES.md), each under one preset
+studies:
+  transit:  # moving climbers (thesis 5.2): speed, mass, upper ribbon, departure phase, two-climber spacing
+    preset: thesis
+    cases: [transit_speed, transit_mass, transit_upper, transit_departure, transit_pair]
+    overrides: []
 # parameters of the analysis rules
 analysis:
   convergence:

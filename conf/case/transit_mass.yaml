@@ -9,4 +9,4 @@ name: transit_mass
 title: "Climber transit ground to station at 200 km/h: climber mass"
 sweep:
   key: climber.mass_kg
-  values: [100.0, 500.0, 1000.0, 2000.0, 5000.0, 10000.0, 20000.0]
+  values: [100.0, 500.0, 1000.0, 2000.0, 5000.0, 10000.0, 20000.0, 30000.0, 50000.0]

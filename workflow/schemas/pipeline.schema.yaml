@@ -29,7 +29,7 @@ properties:
     type: [object, "null"]
     additionalProperties:
       type: array
-      items: {type: number}
+      items: {type: [number, string]}
     default: {}
   analysis:
     type: object
@@ -71,4 +71,31 @@ properties:
             type: integer
             minimum: 2
             default: 500
+  studies:
+    description: sepipe's studies beyond the thesis, each run under one preset (report/STUDIES.md)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      transit:
+        description: moving climbers (issue 10, thesis 5.2)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          preset:
+            type: string
+            pattern: "^[A-Za-z0-9_]+$"
+            default: thesis
+          cases:
+            description: transit cases (conf/case/<name>.yaml); the figures use those named transit_*
+            type: array
+            items: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+            uniqueItems: true
+            default: [transit_speed, transit_mass, transit_upper, transit_departure, transit_pair]
+          overrides:
+            description: Hydra overrides appended to the study's simulations (after the global ones)
+            type: array
+            items: {type: string}
+            default: []
 required: [presets, cases]

@@ -13,8 +13,11 @@ overrides = [f"constants={sm.wildcards.preset}", f"case={sm.wildcards.case}", *s
 only = None
 if sm.params.get("values") is not None:  # a reduced sweep (tiny config): the members with these values
     base = compose(overrides)
-    wanted = [float(v) for v in sm.params["values"]]
-    only = [label for (label, _), v in zip(sweep_members(base), base.sweep["values"])
-            if any(math.isclose(float(v), w, rel_tol=1e-9) for w in wanted)]
+    if base.sweep.get("members"):  # named members: the values are their labels
+        only = [str(v) for v in sm.params["values"]]
+    else:
+        wanted = [float(v) for v in sm.params["values"]]
+        only = [label for (label, _), v in zip(sweep_members(base), base.sweep["values"])
+                if any(math.isclose(float(v), w, rel_tol=1e-9) for w in wanted)]
 paths = run_case(overrides, outdir, only=only)  # metrics: rule extract_metrics
 logging.info("wrote %d runs to %s", len(paths), outdir)

@@ -27,7 +27,8 @@ def compose(overrides: list[str] | None = None, config_name: str = "config") -> 
     """Compose ``conf/config.yaml`` with Hydra overrides, e.g. ``["constants=thesis", "station.mass_t=50"]``.
 
     :func:`~sepipe.pipeline.validation.validate` writes the derived settings (``climber.start_at`` / ``end_at``,
-    ``sim.after_arrival_h``) into the config first. Raises ValueError (naming the key) on out-of-range values; Hydra raises on unknown keys and types.
+    ``sim.after_arrival_h``) into the config first. Raises ValueError (naming the key) on out-of-range values;
+    Hydra raises on unknown keys and types.
     """
     with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
         cfg = _hydra_compose(config_name=config_name, overrides=list(overrides or []))

@@ -4,12 +4,16 @@ configured discretization, as a dataset with the climbers' motion, drive, energy
 Variables added to :func:`sepipe.pipeline.dataset.run_dataset`'s (thesis units): ``climber_position`` (km,
 unstretched coordinate from the ground) and ``climber_speed`` (km/h) along (climber, time), ``drive_force``
 (N, radial), ``drive_power`` (W), ``drive_work`` (J, cumulative), ``energy_change`` (J: ribbon and climbers,
-rotating frame; it equals the summed drive work), ``max_stress`` (Pa, largest over the ribbon at each time),
-``ribbon_stress`` (Pa) along (time, s: unstretched coordinate, km) and ``station_quasi_static`` (km: the
-station's displacement in the equilibrium with the climbers held where they are at each time; the dynamic
-part of the station's motion is ``station_displacement - station_quasi_static``).
-Attributes: ``max_stress_Pa``, ``design_stress_Pa`` (E eps0), ``stress_margin``, ``stress_exceeded`` and
-``ribbon_slack`` (1 or 0), ``energy_balance_relative`` (max |E - E0 - W| / max |W|).
+rotating frame; it equals the summed drive work), ``station_quasi_static`` (km: the station's displacement in
+the equilibrium with the climbers held where they are at each time; the dynamic part of the station's motion
+is ``station_displacement - station_quasi_static``), and at N_SNAPSHOTS times ``stress_time`` (h):
+``ribbon_stress`` (Pa) along (stress_time, s: unstretched coordinate, km) and its maximum ``max_stress``. The
+stress is the quasi-static part of a fine FEM ribbon plus this run's dynamic part
+(:mod:`sepipe.physics.transit_stress`: a smooth basis cannot carry the tension jump at a climber).
+Attributes: ``max_stress_Pa`` / ``min_stress_Pa`` (bounds over the run: the quasi-static extreme over the
+snapshots and the fine elements, plus / minus the largest dynamic stress over every sample), ``design_stress_Pa``
+(E eps0), ``stress_margin``, ``stress_exceeded`` and ``ribbon_slack`` (1 or 0: max above (1 + margin) E eps0,
+min <= 0), ``energy_balance_relative`` (max |E - E0 - W| / max |W|).
 """
 from __future__ import annotations
 
@@ -19,7 +23,7 @@ import numpy as np
 import xarray as xr
 from omegaconf import DictConfig
 
-from ..physics import climbers, transit_solve
+from ..physics import climbers, fem, transit_solve, transit_stress
 from ..physics.integrate import Trajectory
 from ..physics.modal import linear_modes
 from ..physics.params import HOUR, KM
@@ -30,6 +34,8 @@ from .schema import Basis, Initial, Method
 from .validation import transits
 
 log = logging.getLogger(__name__)
+FINE_ELEMENTS = 400  # per segment: the static FEM ribbon of the quasi-static stress (physics.transit_stress)
+N_SNAPSHOTS = 41  # stress snapshots per run, evenly spaced in time
 
 
 def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
@@ -53,9 +59,17 @@ def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
     energy = run.energy - run.energy[0]  # ribbon and climbers (MC10); its change is the drive work (MC11)
     work = run.work.sum(axis=0)
     ds = run_dataset(cfg, model, eq, linear_modes(model, eq.q, cfg.model.n_linear_modes), traj, energy=run.energy)
-    stress = p.E * (p.eps0 + np.asarray(model.D @ run.q))  # at every elastic sample and time (Pa)
     design = p.E * p.eps0
-    s_grid, stress_along = _stress_along(system, run.q, 2 * cfg.model.n_xi)
+    q_qs = transit_stress.quasi_static(system, run.position, eq.q)
+    fine = system if model.method == "fem" and model.n >= 2 * FINE_ELEMENTS else _fine(p, moves, system.m)
+    s_grid = np.linspace(0.0, p.L0, 2 * cfg.model.n_xi)
+    grid = fem.nodes(p, FINE_ELEMENTS)
+    mids = 0.5 * (grid[1:] + grid[:-1])  # one point per fine element: every element strain is seen
+    samples = np.unique(np.round(np.linspace(0, n_out - 1, N_SNAPSHOTS)).astype(int))
+    st = transit_stress.stress(system, fine, run.position, run.q, q_qs, np.concatenate([s_grid, mids]), samples)
+    field = st["field"][:, :s_grid.size]
+    top = float(st["quasi_static_max"].max() + st["dynamic_max"])  # bounds (Pa): quasi-static extreme + dynamic
+    bottom = float(st["quasi_static_min"].min() - st["dynamic_max"])
     ds = ds.assign({
         "climber_position": _var(("climber", "time"), run.position / KM, "km",
                                  "climber position, unstretched coordinate from the ground"),
@@ -63,48 +77,36 @@ def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
         "drive_force": _var(("climber", "time"), run.force, "N", "radial drive (constraint) force on the climber"),
         "drive_power": _var(("climber", "time"), run.power, "W", "power of the drive"),
         "drive_work": _var(("climber", "time"), run.work, "J", "work of the drive since the start"),
-        "max_stress": _var("time", stress.max(axis=0), "Pa", "largest ribbon stress"),
-        "ribbon_stress": _var(("time", "s"), stress_along.T, "Pa", "ribbon stress E (eps0 + strain change)"),
-        "station_quasi_static": _var("time", _quasi_static_station(system, run, eq.q) / KM, "km",
+        "max_stress": _var("stress_time", field.max(axis=1), "Pa", "largest ribbon stress on the s grid"),
+        "ribbon_stress": _var(("stress_time", "s"), field, "Pa",
+                              "ribbon stress: quasi-static part (fine FEM) + dynamic part (this run)"),
+        "station_quasi_static": _var("time", model.probes["station"] @ q_qs / KM, "km",
                                      "station displacement in equilibrium with the climbers held in place"),
     })
-    ds = ds.assign_coords(s=("s", s_grid / KM, {"units": "km", "long_name": "unstretched coordinate from the ground"}))
+    ds = ds.assign_coords(
+        stress_time=("stress_time", run.t[samples] / HOUR, {"units": "h", "long_name": "stress snapshot time"}),
+        s=("s", s_grid / KM, {"units": "km", "long_name": "unstretched coordinate from the ground"}))
     ds = ds.assign_coords(climber=("climber", np.arange(1, len(moves) + 1), {"long_name": "climber number"}))
-    exceeded = bool(stress.max() > (1.0 + s.stress_margin) * design)
-    slack = bool(stress.min() <= 0.0)
+    exceeded = bool(top > (1.0 + s.stress_margin) * design)
+    slack = bool(bottom <= 0.0)
     balance = float(np.max(np.abs(energy - work)) / max(np.max(np.abs(work)), 1.0))
     ds.attrs.update({
         "energy_drift_relative": balance,  # not conserved here: what is conserved is E - W
         "climber_motion": "transit", "climber_count": len(moves),
-        "max_stress_Pa": float(stress.max()), "design_stress_Pa": float(design),
+        "max_stress_Pa": top, "min_stress_Pa": bottom, "design_stress_Pa": float(design),
+        "dynamic_stress_max_Pa": st["dynamic_max"], "stress_fine_elements": FINE_ELEMENTS,
         "stress_margin": float(s.stress_margin), "stress_exceeded": int(exceeded), "ribbon_slack": int(slack),
         "energy_balance_relative": balance,
     })
     if exceeded or slack:
         log.warning("%s: the ribbon %s (max stress %.3g Pa, design %.3g Pa)", cfg.name,
                     "goes slack" if slack else "exceeds the design stress by more than the margin",
-                    stress.max(), design)
+                    top, design)
     return ds
 
 
-def _stress_along(system: climbers.TransitSystem, q, n_points: int):
-    """Stress E (eps0 + j'(s) . q) (Pa) at ``n_points`` unstretched coordinates s (m) from the ground to the
-    counterweight, each evaluated inside its smooth piece: (s, (n_points, nt))."""
-    p = system.model.params
-    s = np.linspace(0.0, p.L0, n_points)
-    slopes = np.array([system.rows.jet(x, system.rows.segment(x))[1] for x in s])
-    return s, p.E * (p.eps0 + slopes @ q)
 
-
-def _quasi_static_station(system: climbers.TransitSystem, run, q_start) -> np.ndarray:
-    """The station's displacement (m) in the equilibrium with every climber held at its position of each sample
-    (one Newton solve per distinct position, warm-started from the previous one)."""
-    station = system.model.probes["station"]
-    out, cache, q = np.empty(run.t.size), {}, q_start
-    for j in range(run.t.size):
-        key = tuple(np.round(run.position[:, j], 3))
-        if key not in cache:
-            q = solve_equilibrium(system.parked(run.position[:, j]), q0=q).q
-            cache[key] = float(station @ q)
-        out[j] = cache[key]
-    return out
+def _fine(p, moves, masses) -> climbers.TransitSystem:
+    """The climbers on a FEM ribbon of FINE_ELEMENTS elements per segment (the quasi-static stress)."""
+    ribbon = fem.build(p.with_(m_e=0.0), FINE_ELEMENTS)
+    return climbers.TransitSystem(ribbon, climbers.fem_rows(p, FINE_ELEMENTS), moves, masses)

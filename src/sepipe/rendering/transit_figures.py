@@ -168,7 +168,8 @@ def _stress_norm(ratio: np.ndarray):
 def plot_stress(ds, path) -> Path:
     """Ribbon stress over the design stress E eps0 along the ribbon and in time, with the climbers' track.
 
-    Top: ``ribbon_stress / design_stress_Pa`` as a colour map over time (h) and the unstretched coordinate s
+    Top: ``ribbon_stress / design_stress_Pa`` as a colour map over the snapshot times ``stress_time`` (h) and
+    the unstretched coordinate s
     (km), the climbers' positions overlaid, contours where the ribbon goes slack (ratio 0) or passes the flag
     level 1 + ``stress_margin``. Bottom: ``max_stress / design_stress_Pa`` against time with that flag level.
 
@@ -186,8 +187,8 @@ def plot_stress(ds, path) -> Path:
     """
     design = float(ds.attrs["design_stress_Pa"])
     flag = 1.0 + float(ds.attrs.get("stress_margin", 0.0))
-    t, s = ds["time"].values, ds["s"].values
-    ratio = ds["ribbon_stress"].transpose("time", "s").values / design
+    t, s = ds["stress_time"].values, ds["s"].values  # the stress snapshots (pipeline.transit_run)
+    ratio = ds["ribbon_stress"].transpose("stress_time", "s").values / design
     fig, (top, bottom) = figure(2, 1, figsize=(8.0, 6.4), squeeze=True)
     fig.get_layout_engine().set(h_pad=0.05)
     top.sharex(bottom)
@@ -202,14 +203,17 @@ def plot_stress(ds, path) -> Path:
         if ratio.min() < level < ratio.max():
             top.contour(t, s, ratio.T, levels=[level], colors="k", linewidths=0.9, linestyles=style)
     for k, pos in enumerate(ds["climber_position"].transpose("climber", "time").values):
-        top.plot(t, pos, color="k", lw=1.4, label="climber" if k == 0 else None)
+        top.plot(ds["time"].values, pos, color="k", lw=1.4, label="climber" if k == 0 else None)
     _mark_station(top, ds)
     top.set_ylabel("s, unstretched coordinate (km)")
     mass = ds.attrs.get("config_yaml") and yaml.safe_load(ds.attrs["config_yaml"])["climber"]["mass_kg"]
     top.set_title(f"Ribbon stress during the transit{f' of a {mass:g} kg climber' if mass else ''} "
                   f"(contours: slack = 0, flag = {flag:g})", fontsize=10)
     top.legend(fontsize=8, loc="upper right")
-    bottom.plot(t, ds["max_stress"].values / design, color="C0", lw=1.2, label="largest stress on the ribbon")
+    bottom.plot(t, ds["max_stress"].values / design, color="C0", lw=1.2, marker=".",
+                label="largest stress on the ribbon (snapshots)")
+    bottom.axhline(float(ds.attrs["max_stress_Pa"]) / design, color="C0", ls=":", lw=0.8,
+                   label="bound over the run (quasi-static + largest dynamic)")
     bottom.axhline(flag, color="C3", ls="--", lw=1.0, label=f"flag: 1 + stress margin = {flag:g}")
     bottom.axhline(1.0, color="0.5", ls=":", lw=0.8, label="design stress")
     bottom.set_ylabel("max stress / design (-)")

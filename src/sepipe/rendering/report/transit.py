@@ -12,14 +12,15 @@ import math
 import numpy as np
 import pandas as pd
 
-from ...physics.params import HOUR, SIDEREAL_DAY_H
 from ..markdown import fmt, md_table
 from ..transit_figures import REFERENCE_MASS_KG, REFERENCE_SPEED_KM_H
+from .presets import ground_tension, spin_rate
 from .prose import fill
 
-__all__ = ["spin_rate", "studies_report", "transit_markdown"]
+__all__ = ["ground_tension", "spin_rate", "studies_report", "transit_markdown"]
 
 T = "transit"
+G0 = 9.80665  # m/s^2, standard gravity: the climber's weight at the ground, for the slack estimate
 LINEAR_TOLERANCE = 0.15  # |power-law exponent - 1| called "about linear"
 HALF_PERIOD_TOLERANCE = 0.1  # best pair spacing within this many periods of 1/2: "cancels"
 
@@ -60,16 +61,6 @@ def _flag(x) -> str:
     return "yes" if x > 0 else "no"
 
 
-def spin_rate(preset: str | None) -> tuple[float, str]:
-    """Omega (rad/s) of ``preset``'s composed config and where it came from; the sidereal rate if that fails."""
-    try:
-        from ...pipeline.compose import compose
-        from ...pipeline.parameters import to_params
-        return to_params(compose([f"constants={preset}"])).Omega, f"the {preset} preset's spin rate"
-    except Exception:  # no conf/ or an unknown preset: the physical rate, one turn per sidereal day
-        return 2.0 * math.pi / (SIDEREAL_DAY_H * HOUR), "one turn per sidereal day"
-
-
 def _speed(cat: pd.DataFrame) -> str:
     g = _rows(cat, "transit_speed", "climber_speed_km_h")
     if g.empty:
@@ -92,6 +83,19 @@ def _speed(cat: pd.DataFrame) -> str:
                                      "drive peak power (kW)"], rows)
 
 
+def _slack_reason(g: pd.DataFrame) -> str:
+    """Why the ribbon goes slack: the climber's weight against the ground tension (empty if not bracketed)."""
+    t0 = ground_tension(g["preset"].iloc[0] if "preset" in g else None)
+    slack = g[g["ribbon_slack"] > 0]
+    clear = g[g["ribbon_slack"] <= 0]
+    if not np.isfinite(t0) or slack.empty or clear.empty:
+        return ""
+    m0 = t0 / G0
+    if not clear["climber_mass_kg"].max() < m0 < slack["climber_mass_kg"].min():
+        return ""
+    return fill(T, "slack.reason", tension_kN=t0 / 1e3, mass_t=m0 / 1e3)
+
+
 def _mass(cat: pd.DataFrame) -> str:
     g = _rows(cat, "transit_mass", "climber_mass_kg")
     if g.empty:
@@ -111,7 +115,8 @@ def _mass(cat: pd.DataFrame) -> str:
                 exponent_ok=_exponent(ok["climber_mass_kg"], ok["residual_amplitude_km"]), n_ok=len(ok),
                 per_tonne_lo=per_tonne_ok.min() if len(ok) else None,
                 per_tonne_hi=per_tonne_ok.max() if len(ok) else None, per_tonne_max=res[-1] / (m[-1] / 1e3),
-                slack=flags["slack"], stress=flags["stress"], stress_ratio_lo=g["max_stress_ratio"].iloc[0],
+                slack=" ".join(x for x in (flags["slack"], _slack_reason(g)) if x), stress=flags["stress"],
+                stress_ratio_lo=g["max_stress_ratio"].iloc[0],
                 stress_ratio_hi=g["max_stress_ratio"].iloc[-1])
     rows = [[fmt(r.climber_mass_kg, "{:g}"), _km(r.peak_dynamic_km), _km(r.residual_amplitude_km),
              _km(r.residual_amplitude_km / (r.climber_mass_kg / 1e3)), fmt(r.max_stress_ratio, "{:.4f}"),
@@ -132,12 +137,14 @@ def _upper(cat: pd.DataFrame) -> str:
         return fill(T, "not_computed", case="transit_upper")
     up = g[g["climber_end_km"] > g["climber_start_km"]]
     down = g[g["climber_end_km"] < g["climber_start_km"]]
+    braking = len(up) and len(down) and up["drive_work_GJ"].iloc[0] < 0 < down["drive_work_GJ"].iloc[0]
     work = (fill(T, "work.signs", work_up=up["drive_work_GJ"].iloc[0], work_down=down["drive_work_GJ"].iloc[0])
-            if len(up) and len(down) else fill(T, "work.plain", work=g["drive_work_GJ"].values))
+            if braking else fill(T, "work.plain", work=list(g["drive_work_GJ"])))
     ref = _reference(cat)
     res = g["residual_amplitude_km"]
-    fields = dict(mass_kg=g["climber_mass_kg"].iloc[0], speed_kmh=g["climber_speed_km_h"].iloc[0],
-                  residual_lo=res.min(), residual_hi=res.max(), force_hi=g["drive_peak_force_kN"].max(), work=work)
+    fields = {"mass_kg": g["climber_mass_kg"].iloc[0], "speed_kmh": g["climber_speed_km_h"].iloc[0],
+              "residual_lo": res.min(), "residual_hi": res.max(), "force_hi": g["drive_peak_force_kN"].max(),
+              "work": work}
     if ref is None:
         text = fill(T, "upper.text.no_ground", **fields)
     else:
@@ -162,8 +169,10 @@ def _departure(cat: pd.DataFrame) -> str:
     res = g["residual_amplitude_km"].values
     lo, hi = int(np.argmin(res)), int(np.argmax(res))
     ref = _reference(cat)
-    single = (fill(T, "departure.single", single_km=ref["residual_amplitude_km"]) if ref is not None
-              else fill(T, "departure.no_single"))
+    single = (fill(T, "departure.single", single_km=ref["residual_amplitude_km"],
+                   spread_ratio=(res[hi] - res[lo]) / ref["residual_amplitude_km"],
+                   step=float(np.median(np.diff(phase))) if len(phase) > 1 else None)
+              if ref is not None else fill(T, "departure.no_single"))
     text = fill(T, "departure.text", mass_kg=g["climber_mass_kg"].iloc[0], speed_kmh=g["climber_speed_km_h"].iloc[0],
                 residual_lo=res[lo], phase_lo=phase[lo], residual_hi=res[hi], phase_hi=phase[hi],
                 spread=res[hi] - res[lo], half_sum=0.5 * (res[hi] + res[lo]), half_spread=0.5 * (res[hi] - res[lo]),
@@ -216,7 +225,7 @@ def _drive(runs: pd.DataFrame, ref) -> str:
              fmt(g["drive_peak_power_kW"].max(), "{:.0f}"),
              f"{fmt(g['drive_work_GJ'].min(), '{:+.2f}')} .. {fmt(g['drive_work_GJ'].max(), '{:+.2f}')}"]
             for case, g in runs.groupby("case", sort=False)]
-    return text + "\n\n" + md_table(["case", "runs", "largest peak force (kN)", "largest peak power (kW)",
+    return text.strip() + "\n\n" + md_table(["case", "runs", "largest peak force (kN)", "largest peak power (kW)",
                                      "work (GJ, least .. most)"], rows)
 
 
@@ -267,7 +276,8 @@ def transit_markdown(cat: pd.DataFrame, figures: dict | None = None, omega_rad_s
                       period_h=first.get("first_mode_period_h")))
     for name, section, figure in SUBSECTIONS:
         parts += [fill(T, f"{name}.heading"), section(runs)]
-        if figure in figures:
+        # a figure beside its case's numbers; the amplitude summary whichever cases there are
+        if figure in figures and (figure == "amplitude" or not _rows(runs, f"transit_{name}").empty):
             parts.append(f"![{CAPTIONS[figure]}]({figures[figure]})")
     ref = _reference(runs)
     omega, omega_from = ((omega_rad_s, "given") if omega_rad_s is not None
