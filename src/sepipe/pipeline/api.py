@@ -18,7 +18,8 @@ from ..physics.params import HOUR, KM, Params
 from ..physics.statics import solve_equilibrium
 from .dataset import modes_dataset, run_dataset
 from .parameters import to_params
-from .schema import Basis, Initial, Method, Motion, Shape, UpperBasis
+from .control_run import simulate_control
+from .schema import Actuator, Basis, Initial, Method, Motion, Shape, UpperBasis
 from .transit_run import simulate_transit
 from .validation import validate
 
@@ -62,6 +63,8 @@ def simulate(cfg: DictConfig) -> xr.Dataset:
     validate(cfg)
     if Motion(cfg.climber.motion) is Motion.transit:
         return simulate_transit(cfg, build_model)
+    if Actuator(cfg.control.actuator) is not Actuator.none:
+        return simulate_control(cfg, build_model, initial_state)
     model = build_model(cfg)
     eq = solve_equilibrium(model)
     mo = linear_modes(model, eq.q, cfg.model.n_linear_modes)

@@ -43,6 +43,16 @@ class Place(str, Enum):
     counterweight = "counterweight"
 
 
+class Actuator(str, Enum):
+    none = "none"  # no control (default)
+    anchor = "anchor"  # the ground end moves radially (sepipe.physics.anchor)
+    counterweight = "counterweight"  # the counterweight moves along the ribbon (not implemented yet)
+
+
+class ControlLaw(str, Enum):
+    tension = "tension"  # anchor velocity from the anchor tension over the wave impedance (AC5)
+
+
 class Initial(str, Enum):
     rest = "rest"  # q = 0, qdot = 0 (thesis 4.1)
     equilibrium = "equilibrium"  # q = q*, the static solution
@@ -138,6 +148,19 @@ class SimConfig:
 
 
 @dataclass
+class ControlConfig:
+    actuator: Actuator = Actuator.none
+    law: ControlLaw = ControlLaw.tension
+    # dimensionless; null: the gain of fastest first-mode decay, computed per run
+    # (sepipe.physics.closed_loop.optimal_gain)
+    gain: Optional[float] = None
+    max_stroke_km: float = 100.0  # anchor travel the actuator has (reported against, not enforced)
+    max_rate_m_s: float = 20.0  # winch speed it has (reported against, not enforced)
+    delay_s: float = 0.0  # sensor delay: only 0 (not implemented yet)
+    centering_h: float = 24.0  # time constant of the slow return to the rest position
+
+
+@dataclass
 class SweepConfig:
     key: Optional[str] = None  # a dotted config key swept by the pipeline
     values: List[Any] = field(default_factory=list)
@@ -158,6 +181,7 @@ class Config:
     climber: ClimberConfig = field(default_factory=ClimberConfig)
     model: ModelConfig = field(default_factory=ModelConfig)
     sim: SimConfig = field(default_factory=SimConfig)
+    control: ControlConfig = field(default_factory=ControlConfig)
     sweep: SweepConfig = field(default_factory=SweepConfig)
 
 

@@ -8,7 +8,7 @@ from ..physics.integrate import BACKENDS, CYRK_NEEDS
 from ..physics.params import KM, check_range
 from ..physics.transit import Transit
 from .parameters import geometry_checks, to_params, unstretched_length_km
-from .schema import SOLVERS, Method, Motion, Place
+from .schema import SOLVERS, Actuator, Method, Motion, Place
 
 
 def _check(key: str, value, lo=None, hi=None, lo_open=False):
@@ -62,6 +62,7 @@ def validate(cfg: DictConfig) -> None:
     _check("sim.stress_margin", s.stress_margin, 0.0, 10.0)
     if Motion(cfg.climber.motion) is Motion.transit:
         validate_transit(cfg)
+    validate_control(cfg)
 
 
 def derive(cfg: DictConfig) -> None:
@@ -136,3 +137,26 @@ def validate_transit(cfg: DictConfig) -> None:
     if end_h > s.duration_h and not c.allow_unfinished:
         raise ValueError(f"sim.duration_h: the last climber arrives at {end_h:.2f} h, after sim.duration_h = "
                          f"{s.duration_h:g} h; lengthen the run or set climber.allow_unfinished=true")
+
+
+def validate_control(cfg: DictConfig) -> None:
+    """Checks of ``control.*``: ranges, and the combinations not implemented yet."""
+    c = cfg.control
+    actuator = Actuator(c.actuator)
+    if actuator is Actuator.none:
+        return
+    if actuator is Actuator.counterweight:
+        raise ValueError("control.actuator: counterweight is not implemented yet; use none or anchor")
+    if Motion(cfg.climber.motion) is Motion.transit:
+        raise ValueError("control.actuator: a controlled anchor with climber.motion=transit is not implemented yet")
+    if Method(cfg.model.method) is not Method.assumed_modes:
+        raise ValueError("model.method: the anchor actuator needs assumed_modes (a dense model)")
+    if c.gain is not None:
+        _check("control.gain", c.gain, 0.0, 100.0, lo_open=True)
+    _check("control.max_stroke_km", c.max_stroke_km, 0.0, 1.0e4, lo_open=True)
+    _check("control.max_rate_m_s", c.max_rate_m_s, 0.0, 1.0e4, lo_open=True)
+    if c.delay_s != 0.0:
+        raise ValueError(f"control.delay_s: a sensor delay is not implemented yet; must be 0 (got {c.delay_s:g})")
+    _check("control.centering_h", c.centering_h, 0.0, 1.0e5, lo_open=True)
+    if cfg.sim.solver != "DOP853":
+        raise ValueError(f"sim.solver: a controlled run integrates with DOP853 (got {cfg.sim.solver})")
