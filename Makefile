@@ -32,4 +32,4 @@ lint: setup
 	$(VENV)/bin/snakemake --lint
 
 clean:
-	rm -rf data/runs data/metrics data/catalog.csv data/catalog.nc data/tables data/report figures logs .snakemake
+	rm -rf data/runs data/metrics data/catalog.csv data/catalog.nc data/tables data/report data/studies figures logs .snakemake

@@ -17,6 +17,7 @@ from ..pipeline.files import atomic_output
 from ..pipeline.provenance import provenance
 from ..pipeline.runner import run_case
 from .metrics import run_metrics
+from .control_metrics import control_metrics
 from .transit_metrics import transit_metrics
 
 PARAMETERS = {  # column -> dotted config key
@@ -48,8 +49,8 @@ PARAMETERS = {  # column -> dotted config key
 }
 
 
-UNITS = {"_km_h": "km/h", "_km": "km", "_h": "h", "_t": "t", "_kg": "kg", "_m": "m", "_pct": "%", "_kN": "kN",
-         "_kW": "kW", "_GJ": "GJ"}  # first matching suffix wins
+UNITS = {"_km_h": "km/h", "_m_s": "m/s", "_per_h": "1/h", "_km": "km", "_h": "h", "_t": "t", "_kg": "kg",
+         "_m": "m", "_pct": "%", "_kN": "kN", "_kW": "kW", "_GJ": "GJ"}  # first matching suffix wins
 
 
 def _get(cfg: dict, dotted: str):
@@ -67,6 +68,7 @@ def row(path: Path, ds: xr.Dataset | None = None) -> dict:
     out["counterweight_mass_t"] = ds.attrs["counterweight_mass_t"]
     out.update(run_metrics(ds))
     out.update(transit_metrics(ds))
+    out.update(control_metrics(ds))
     out["n_coordinates"] = ds.attrs["n_coordinates"]
     out["energy_drift_relative"] = ds.attrs["energy_drift_relative"]
     out["rhs_evaluations"] = ds.attrs["rhs_evaluations"]
