@@ -22,4 +22,5 @@ rule all:
         rules.plot_design_figures.output,
         rules.make_report.output,
         rules.plot_transit.output,
+        rules.plot_control.output,
         rules.make_studies_report.output,

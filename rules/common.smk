@@ -20,7 +20,11 @@ ANALYSIS = config["analysis"]
 DESIGN_PRESETS = [p for p in config.get("design_presets") or PRESETS if p in PRESETS]
 TRANSIT = config["studies"]["transit"]
 TRANSIT_CASES = list(TRANSIT["cases"])
-STUDY_RUNS = [(TRANSIT["preset"], case) for case in TRANSIT_CASES]  # (preset, case) beyond PRESETS x CASES
+CONTROL = config["studies"]["control"]
+CONTROL_CASES = list(CONTROL["cases"])
+TRANSIT_RUNS = [(TRANSIT["preset"], case) for case in TRANSIT_CASES]
+CONTROL_RUNS = [(CONTROL["preset"], case) for case in CONTROL_CASES]
+STUDY_RUNS = TRANSIT_RUNS + CONTROL_RUNS  # (preset, case) beyond PRESETS x CASES
 _missing = [f"presets: {p} (no conf/constants/{p}.yaml)" for p in PRESETS if not Path(f"conf/constants/{p}.yaml").is_file()]
 _missing += [f"cases: {c} (no conf/case/{c}.yaml)" for c in CASES if not Path(f"conf/case/{c}.yaml").is_file()]
 _missing += [f"studies: {p}, {c} (no conf/constants/{p}.yaml or conf/case/{c}.yaml)" for p, c in STUDY_RUNS
@@ -54,7 +58,7 @@ RENDERING_CODE = code("rendering")
 FORENSICS_CODE = code("forensics")
 # metric extraction is its own rule: editing it re-extracts without re-simulating
 METRICS_CODE = ["src/sepipe/analysis/metrics.py", "src/sepipe/analysis/catalog.py",
-                "src/sepipe/analysis/transit_metrics.py"]
+                "src/sepipe/analysis/transit_metrics.py", "src/sepipe/analysis/control_metrics.py"]
 
 FIGURES = [f"4_{k:02d}" for k in range(1, 15)]
 TABLES = ["table_4_1", "table_4_2", "table_4_3", "table_4_4", "design"]
@@ -66,7 +70,8 @@ TABLE_FILES = expand("data/tables/{preset}/{table}.{ext}", preset=PRESETS, table
 
 def overrides_for(wildcards):
     """The Hydra overrides of one (preset, case): the global ones, then the study's."""
-    study = TRANSIT["overrides"] if wildcards.case in TRANSIT_CASES else []
+    study = (TRANSIT["overrides"] if wildcards.case in TRANSIT_CASES else
+             CONTROL["overrides"] if wildcards.case in CONTROL_CASES else [])
     return OVERRIDES + list(study)
 
 
@@ -77,7 +82,7 @@ def metrics_of(runs):
 
 wildcard_constraints:
     preset="|".join(sorted(set(PRESETS) | {p for p, _ in STUDY_RUNS})),
-    case="|".join(sorted(set(CASES) | set(TRANSIT_CASES))),
+    case="|".join(sorted(set(CASES) | set(TRANSIT_CASES) | set(CONTROL_CASES))),
 
 
 localrules: all, extract_metrics, collect_catalog, make_tables

@@ -14,11 +14,17 @@ sweep_values:
   transit_upper: [descend]
   transit_departure: [0.0, 2.877]
   transit_pair: [0.0, 2.877]
+  control_offset: [free, anchor]
+  control_counterweight: [free_cw-0.95, anchor_cw-0.95]
 # the transit study on short trips: 3000 km below the station (upper ribbon: 1000 km below the counterweight)
 studies:
   transit:
     preset: thesis
+    cases: [transit_speed, transit_mass, transit_upper, transit_departure, transit_pair]
     overrides: [climber.start_at=null, climber.start_km=31617, sim.after_arrival_h=6]
+  control:
+    preset: consistent
+    cases: [control_offset, control_counterweight]
 analysis:
   convergence:
     fem_modes_elements: [100, 200]

@@ -39,7 +39,9 @@ from sepipe.analysis.tables import NOISE_KM
 REPO = Path(__file__).resolve().parents[1]
 TINY = REPO / "tests" / "pipeline_tiny.yaml"
 _TINY_CFG = yaml.safe_load(TINY.read_text())
-N_SIMULATIONS = len(_TINY_CFG["presets"]) * len(_TINY_CFG["cases"])  # simulate_case jobs of the tiny DAG
+# simulate_case jobs of the tiny DAG: every preset x every case, and each study's cases under its preset
+N_SIMULATIONS = (len(_TINY_CFG["presets"]) * len(_TINY_CFG["cases"])
+                 + sum(len(study["cases"]) for study in _TINY_CFG["studies"].values()))
 REFERENCE = REPO / "data" / "reference" / "tiny"
 PRESETS = ("thesis", "consistent")
 REFERENCE_TABLES = ("table_4_1", "table_4_2", "table_4_3", "table_4_4", "design", "convergence",
@@ -129,7 +131,13 @@ def test_tables_and_figures_exist_with_expected_rows(dag):
     for name in ("area_tension", "counterweight_mass"):
         assert (work / "figures" / "design" / f"{name}.pdf").exists()
     catalog = pd.read_csv(work / "data" / "catalog.csv")
-    assert len(catalog) == 2 * (1 + 3 + 4 + 3 + 1 + 3 + 3 + 2)  # presets x runs of the tiny sweeps
+    # presets x runs of the tiny sweeps, then the studies' runs: transit (1 + 1 + 1 + 2 + 2), control (2 + 2)
+    assert len(catalog) == 2 * (1 + 3 + 4 + 3 + 1 + 3 + 3 + 2) + 7 + 4
+    for name in ("transit_timeline", "transit_amplitude", "transit_stress", "control_damping",
+                 "control_controlled"):
+        assert (work / "figures" / "studies" / f"{name}.png").stat().st_size > 1000, name
+    studies = (work / "report" / "STUDIES.md").read_text()
+    assert "## Moving climbers" in studies and "Edwards" in studies
 
 
 @pytest.mark.parametrize("preset", PRESETS)

@@ -18,6 +18,10 @@ studies:
     preset: thesis
     cases: [transit_speed, transit_mass, transit_upper, transit_departure, transit_pair]
     overrides: []
+  control:  # the anchor paid out in proportion to its tension (Edwards' claim): gain locus, +40 km, counterweight
+    preset: consistent
+    cases: [control_offset, control_counterweight]
+    overrides: []
 # parameters of the analysis rules
 analysis:
   convergence:

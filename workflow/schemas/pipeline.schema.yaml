@@ -98,4 +98,26 @@ properties:
             type: array
             items: {type: string}
             default: []
+      control:
+        description: oscillation control at the anchor (issue 11, Edwards' claim)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          preset:
+            type: string
+            pattern: "^[A-Za-z0-9_]+$"
+            default: consistent
+          cases:
+            description: control cases (conf/case/<name>.yaml); the first one's model gives the gain locus
+            type: array
+            items: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+            uniqueItems: true
+            minItems: 1
+            default: [control_offset, control_counterweight]
+          overrides:
+            description: Hydra overrides appended to the study's simulations (after the global ones)
+            type: array
+            items: {type: string}
+            default: []
 required: [presets, cases]

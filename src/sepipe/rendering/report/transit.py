@@ -288,8 +288,8 @@ def transit_markdown(cat: pd.DataFrame, figures: dict | None = None, omega_rad_s
     return "\n\n".join(parts)
 
 
-def studies_report(cat: pd.DataFrame, figures: dict | None = None) -> str:
-    """The whole ``report/STUDIES.md``: its head, then the transit section (later studies add sections).
+def studies_report(cat: pd.DataFrame, figures: dict | None = None, extra_sections: list[str] = ()) -> str:
+    """The whole ``report/STUDIES.md``: its head, the transit section, then the later studies' sections.
 
     Parameters
     ----------
@@ -297,9 +297,12 @@ def studies_report(cat: pd.DataFrame, figures: dict | None = None) -> str:
         Run catalog of the studies' cases.
     figures : dict of str to str, optional
         Figure name -> path relative to ``report/`` (see :func:`transit_markdown`).
+    extra_sections : sequence of str, optional
+        Markdown sections appended after the transit section, in order (e.g.
+        :func:`sepipe.rendering.report.control.control_markdown`).
 
     Returns
     -------
     str
     """
-    return "\n\n".join([fill(T, "studies.head"), transit_markdown(cat, figures)]) + "\n"
+    return "\n\n".join([fill(T, "studies.head"), transit_markdown(cat, figures), *extra_sections]) + "\n"
