@@ -45,6 +45,14 @@ def test_single_run_writes_netcdf_that_round_trips_with_units(tmp_path):
     (["model.method=fem", "sim.backend=cyrk"], "sim.backend"),
     (["sim.output_step_min=7"], "sim.output_step_min"),
     (["-cn", "config", "model.n_modes=0"], "model.n_modes"),
+    # issue 13's validation holes: a singular-matrix traceback, Newton's failure, an unstable equilibrium
+    # found only once the model is built, and inputs that were accepted
+    (["station.mass_t=1e30"], "station.mass_t"),
+    (["ribbon.length_km=1e7"], "ribbon.length_km"),
+    (["ribbon.length_km=36000"], "ribbon.length_km"),
+    (["counterweight.scale=0"], "counterweight.scale"),
+    (["climber.position_km=1e9"], "climber.position_km"),
+    (["climber.position_km=-5"], "climber.position_km"),
 ])
 def test_bad_input_exits_nonzero_with_one_line_and_no_file(tmp_path, bad, key):
     out = tmp_path / "x.nc"
@@ -54,7 +62,7 @@ def test_bad_input_exits_nonzero_with_one_line_and_no_file(tmp_path, bad, key):
             k = args.index(flag)
             args = args[k:k + n] + args[:k] + args[k + n:]
     res = run(args, tmp_path)
-    assert res.returncode != 0
+    assert res.returncode == 2, res.stderr
     lines = [ln for ln in res.stderr.strip().splitlines() if ln]
     assert len(lines) == 1 and key in lines[0], res.stderr
     assert not out.exists()

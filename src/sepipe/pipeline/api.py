@@ -12,14 +12,14 @@ from ..physics import assumed_modes, fem
 from ..physics import design as _design
 from ..physics.initial import initial_state as physics_initial_state
 from ..physics.integrate import integrate
-from ..physics.modal import linear_modes
 from ..physics.model import Model
 from ..physics.params import HOUR, KM, Params
 from ..physics.statics import solve_equilibrium
+from .control_run import simulate_control
 from .dataset import modes_dataset, run_dataset
 from .parameters import to_params
-from .control_run import simulate_control
 from .schema import Actuator, Basis, Initial, Method, Motion, Shape, UpperBasis
+from .stability import checked_modes
 from .transit_run import simulate_transit
 from .validation import validate
 
@@ -46,7 +46,7 @@ def modes(cfg: DictConfig) -> xr.Dataset:
     validate(cfg)
     model = build_model(cfg)
     eq = solve_equilibrium(model)
-    mo = linear_modes(model, eq.q, cfg.model.n_linear_modes)
+    mo = checked_modes(cfg, model, eq.q, cfg.model.n_linear_modes)
     return modes_dataset(model, mo)
 
 
@@ -67,7 +67,7 @@ def simulate(cfg: DictConfig) -> xr.Dataset:
         return simulate_control(cfg, build_model, initial_state)
     model = build_model(cfg)
     eq = solve_equilibrium(model)
-    mo = linear_modes(model, eq.q, cfg.model.n_linear_modes)
+    mo = checked_modes(cfg, model, eq.q, cfg.model.n_linear_modes)
     q0, v0 = initial_state(cfg, model, eq.q, mo)
     s = cfg.sim
     n_out = int(round(s.duration_h * 60.0 / s.output_step_min)) + 1

@@ -67,9 +67,13 @@ def prevalidate(argv: list[str]) -> None:
 
 @hydra.main(config_path=str(conf_dir()), config_name="config", version_base="1.3")
 def _task(cfg: DictConfig) -> None:
-    validate(cfg)
-    out = cfg.output or Path(HydraConfig.get().runtime.output_dir) / "run.nc"
-    path = run_one(cfg, out)
+    try:
+        validate(cfg)
+        out = cfg.output or Path(HydraConfig.get().runtime.output_dir) / "run.nc"
+        path = run_one(cfg, out)
+    except BAD_INPUT as exc:  # found only once the model is built (an unstable equilibrium): same one line
+        print(f"sepipe-run: error: {one_line(exc)}", file=sys.stderr)
+        sys.exit(2)
     print(path)
 
 

@@ -21,11 +21,11 @@ from omegaconf import DictConfig
 
 from ..physics import anchor, closed_loop
 from ..physics.integrate import Trajectory
-from ..physics.modal import linear_modes
 from ..physics.params import HOUR, KM
 from ..physics.statics import solve_equilibrium
 from .dataset import _var, run_dataset
 from .schema import ControlLaw
+from .stability import checked_modes
 
 
 def _system(cfg: DictConfig, model, q_ref) -> tuple[anchor.AnchorSystem, bool]:
@@ -46,7 +46,7 @@ def simulate_control(cfg: DictConfig, build_model, initial_state) -> xr.Dataset:
     s = cfg.sim
     model = build_model(cfg)
     eq = solve_equilibrium(model)
-    mo = linear_modes(model, eq.q, cfg.model.n_linear_modes)
+    mo = checked_modes(cfg, model, eq.q, cfg.model.n_linear_modes)
     q0, v0 = initial_state(cfg, model, eq.q, mo)
     system, optimal = _system(cfg, model, eq.q)
     first = closed_loop.locus(system, np.linspace(0.0, system.gain, 41), 1).eigenvalue[-1, 0]

@@ -47,7 +47,7 @@ def geometry_checks(cfg: DictConfig) -> None:
                          f" = {L_from_parts / KM:.1f} km; set ribbon.upper_length_km=null to derive it")
     L0_km = (b["L01"] + b["L02"]) / KM
     pos = cfg.climber.position_km
-    if cfg.climber.mass_kg > 0 and not (0.0 < pos < L0_km):
+    if not (0.0 < pos < L0_km):  # also for a massless climber: a position off the ribbon is a typo
         raise ValueError(f"climber.position_km: must be in (0, {L0_km:.1f}) km, on the unstretched ribbon "
                          f"(got {pos:g})")
 

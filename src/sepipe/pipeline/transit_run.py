@@ -25,12 +25,12 @@ from omegaconf import DictConfig
 
 from ..physics import climbers, fem, transit_solve, transit_stress
 from ..physics.integrate import Trajectory
-from ..physics.modal import linear_modes
 from ..physics.params import HOUR, KM
 from ..physics.statics import solve_equilibrium
 from .dataset import _var, run_dataset
 from .parameters import to_params
 from .schema import Basis, Initial, Method
+from .stability import checked_modes
 from .validation import transits
 
 log = logging.getLogger(__name__)
@@ -58,7 +58,7 @@ def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
     traj = Trajectory(run.t, run.q, run.qdot, run.nfev, f"{run.integrator} (moving climbers)")
     energy = run.energy - run.energy[0]  # ribbon and climbers (MC10); its change is the drive work (MC11)
     work = run.work.sum(axis=0)
-    ds = run_dataset(cfg, model, eq, linear_modes(model, eq.q, cfg.model.n_linear_modes), traj, energy=run.energy)
+    ds = run_dataset(cfg, model, eq, checked_modes(cfg, model, eq.q, cfg.model.n_linear_modes), traj, energy=run.energy)
     design = p.E * p.eps0
     q_qs = transit_stress.quasi_static(system, run.position, eq.q)
     fine = system if model.method == "fem" and model.n >= 2 * FINE_ELEMENTS else _fine(p, moves, system.m)

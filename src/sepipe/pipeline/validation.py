@@ -28,10 +28,11 @@ def validate(cfg: DictConfig) -> None:
     for key in ("geo_radius_km", "gravity_m_s2"):
         if c[key] is not None:
             _check(f"constants.{key}", c[key], 0.0, lo_open=True)
-    _check("station.mass_t", cfg.station.mass_t, 0.0)
+    _check("station.mass_t", cfg.station.mass_t, 0.0, 1.0e5)
     if cfg.counterweight.mass_t is not None:
-        _check("counterweight.mass_t", cfg.counterweight.mass_t, 0.0)
-    _check("counterweight.scale", cfg.counterweight.scale, 0.0)
+        _check("counterweight.mass_t", cfg.counterweight.mass_t, 0.0, 1.0e5)
+    _check("counterweight.scale", cfg.counterweight.scale, 0.0, 10.0, lo_open=True)
+    _check("ribbon.length_km", cfg.ribbon.length_km, 0.0, 1.0e6, lo_open=True)
     _check("climber.mass_kg", cfg.climber.mass_kg, 0.0)
     m = cfg.model
     _check("model.n_modes", m.n_modes, 1, 200)
