@@ -34,7 +34,7 @@ def _first(system, gain, centering_s):
 
 
 def test_static_compensation_is_the_continuum_k_b(system):
-    assert system.static_rise == pytest.approx(REFERENCE["k_b"], rel=1e-8)  # measured 2e-11
+    assert system.static_rise == pytest.approx(REFERENCE["k_b"], rel=1e-8)  # measured 7e-14
 
 
 @pytest.mark.parametrize("case", REFERENCE["cases"], ids=lambda c: f"g{c['gain']}-tc{c['centering_s']}")

@@ -15,24 +15,11 @@ from pathlib import Path
 import pandas as pd
 import xarray as xr
 
+from sepipe.analysis.catalog import read_table, read_tables
 from sepipe.pipeline.files import atomic_output
 from sepipe.rendering.control_figures import run_limits
 from sepipe.rendering.report.control import control_markdown
 from sepipe.rendering.report.transit import studies_report
-
-
-def read_table(path, what: str) -> pd.DataFrame:
-    """The CSV at ``path``, empty if it is missing or empty."""
-    try:
-        return pd.read_csv(path)
-    except (FileNotFoundError, pd.errors.EmptyDataError):
-        logging.warning("no %s in %s", what, path)
-        return pd.DataFrame()
-
-
-def read_metrics(paths) -> pd.DataFrame:
-    frames = [f for f in (read_table(p, "metrics") for p in paths) if not f.empty]
-    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["case"])
 
 
 def control_settings(cat: pd.DataFrame) -> dict:
@@ -55,8 +42,8 @@ def relative(names, out: Path) -> dict:
 sm = snakemake  # noqa: F821  (injected by Snakemake)
 logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)
 out = Path(sm.output.report)
-cat = read_metrics(sm.input.metrics)
-control = read_metrics(sm.input.control_metrics)
+cat = read_tables(sm.input.metrics)
+control = read_tables(sm.input.control_metrics)
 best = read_table(sm.input.best, "optimal gain")
 best_gain = float(best["best_gain"].iloc[0]) if "best_gain" in best and len(best) else math.nan
 locus = read_table(sm.input.locus, "locus")

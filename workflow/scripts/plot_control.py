@@ -8,45 +8,22 @@ control_counterweight scale farthest from 1). A missing input or case gives a pl
 """
 import logging
 import math
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import xarray as xr
 
+from sepipe.analysis.catalog import read_table, read_tables
 from sepipe.rendering.control_figures import plot_controlled, plot_damping
-from sepipe.rendering.style import figure, save
+from sepipe.rendering.style import placeholder
 
 GAIN_TOLERANCE = 0.05  # a run within 5 % of the optimal gain is labelled "optimal"
-
-
-def read_table(path, what: str) -> pd.DataFrame:
-    """The CSV at ``path``, empty if it is missing or empty."""
-    try:
-        return pd.read_csv(path)
-    except (FileNotFoundError, pd.errors.EmptyDataError):
-        logging.warning("no %s in %s", what, path)
-        return pd.DataFrame()
-
-
-def read_metrics(paths) -> pd.DataFrame:
-    """The per-case tables concatenated; empty or missing files are skipped."""
-    frames = [f for f in (read_table(p, "metrics") for p in paths) if not f.empty]
-    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["case", "path"])
 
 
 def best_gain(path) -> float:
     """The optimal gain of the one-row table ``path`` (NaN if missing)."""
     table = read_table(path, "optimal gain")
     return float(table["best_gain"].iloc[0]) if "best_gain" in table and len(table) else math.nan
-
-
-def placeholder(path, note: str) -> Path:
-    """An empty PNG that says why it is empty (the rule's output must exist)."""
-    fig, ax = figure(figsize=(8.0, 3.0))
-    ax.set_axis_off()
-    ax.text(0.5, 0.5, note, ha="center", va="center", transform=ax.transAxes, color="0.4")
-    return save(fig, path, formats=("png",), dpi=120)[0]
 
 
 def controlled(row) -> bool:
@@ -84,7 +61,7 @@ def main(metrics, locus, best, damping, controlled_png) -> None:
     else:
         plot_damping(table, g, damping)
     logging.info("damping: %d locus rows, optimal gain %s -> %s", len(table), g, damping)
-    cat = read_metrics(metrics)
+    cat = read_tables(metrics)
     rows = runs_to_plot(cat)
     if rows.empty:
         placeholder(controlled_png, "not computed: no control_offset or control_counterweight run in the catalog")

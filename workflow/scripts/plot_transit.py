@@ -6,24 +6,13 @@ residual oscillation of every case present) and ``stress`` (the heaviest transit
 stress flag, else any transit run). A missing case leaves its part of a figure empty; it does not fail.
 """
 import logging
-from pathlib import Path
 
 import pandas as pd
 import xarray as xr
 
-from sepipe.rendering.style import figure, save
+from sepipe.analysis.catalog import read_tables
+from sepipe.rendering.style import placeholder
 from sepipe.rendering.transit_figures import plot_amplitudes, plot_stress, plot_timeline
-
-
-def read_metrics(paths) -> pd.DataFrame:
-    """The per-case tables concatenated; empty or missing files are skipped."""
-    frames = []
-    for p in paths:
-        try:
-            frames.append(pd.read_csv(p))
-        except (FileNotFoundError, pd.errors.EmptyDataError):
-            logging.warning("no metrics in %s", p)
-    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["case", "path"])
 
 
 def stress_run(cat: pd.DataFrame):
@@ -37,16 +26,8 @@ def stress_run(cat: pd.DataFrame):
     return transit.iloc[0] if not transit.empty else None
 
 
-def placeholder(path, note: str) -> Path:
-    """An empty PNG that says why it is empty (the rule's output must exist)."""
-    fig, ax = figure(figsize=(8.0, 3.0))
-    ax.set_axis_off()
-    ax.text(0.5, 0.5, note, ha="center", va="center", transform=ax.transAxes, color="0.4")
-    return save(fig, path, formats=("png",), dpi=120)[0]
-
-
 def main(metrics, timeline, amplitude, stress) -> None:
-    cat = read_metrics(metrics)
+    cat = read_tables(metrics)
     speed = cat[cat["case"] == "transit_speed"]
     if speed.empty:
         placeholder(timeline, "not computed: case transit_speed is not in the catalog")

@@ -6,6 +6,7 @@ runs (:func:`catalog_case`).
 from __future__ import annotations
 
 import argparse
+import logging
 import sys
 from pathlib import Path
 
@@ -79,6 +80,22 @@ def row(path: Path, ds: xr.Dataset | None = None) -> dict:
     out["config_hash"] = ds.attrs["config_hash"]
     out["path"] = str(path)
     return out
+
+
+def read_table(path, what: str = "table") -> pd.DataFrame:
+    """The CSV at ``path``; an empty frame (with a logged warning) if it is missing or empty."""
+    try:
+        return pd.read_csv(path)
+    except (FileNotFoundError, pd.errors.EmptyDataError):
+        logging.getLogger(__name__).warning("no %s in %s", what, path)
+        return pd.DataFrame()
+
+
+def read_tables(paths, columns=("case", "path")) -> pd.DataFrame:
+    """Per-case tables (e.g. rule extract_metrics') concatenated; missing or empty files are skipped, and with
+    none left the frame is empty with ``columns``."""
+    frames = [f for f in (read_table(p, "metrics") for p in paths) if not f.empty]
+    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=list(columns))
 
 
 def is_run(path: Path) -> bool:

@@ -20,7 +20,8 @@ outward force per metre of rigid shift (it would run away without compensation: 
 tension, which pays out more), t_c the slow return to b = 0. Gain g = 1 matches a uniform bar's impedance
 (a wave arriving at the foot is absorbed). The dashpot only dissipates, so the law is stable for every mode
 of the discretization; the velocity-command form with the tension taken from the basis slope j'(0) . q
-is not (its highest discrete modes grew at every gain: +4.5e-6 1/s at g = 0.01, N = 12, legendre_log).
+is not (its highest discrete modes grew: +8.0e-5 1/s at g = 0.178, N = 12, legendre_log; with a 1 s sensor
+lag still +4.5e-6 1/s at g = 0.01).
 Energy (AC6): E = 1/2 v^T M_b v + V(q, b) changes by the anchor's work, dE/dt = F bdot. SI units.
 """
 from __future__ import annotations

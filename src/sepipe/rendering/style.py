@@ -107,3 +107,11 @@ def save(fig, stem, formats: Iterable[str] = ("png", "pdf"), dpi: float = 150,
         paths.append(path)
     plt.close(fig)
     return paths
+
+
+def placeholder(path, note: str) -> Path:
+    """An empty PNG at ``path`` that says why it is empty (a rule's output must exist)."""
+    fig, ax = figure(figsize=(8.0, 3.0))
+    ax.set_axis_off()
+    ax.text(0.5, 0.5, note, ha="center", va="center", transform=ax.transAxes, color="0.4")
+    return save(fig, path, formats=("png",), dpi=120)[0]
