@@ -9,7 +9,7 @@ import pytest
 from scipy.signal import find_peaks
 
 import sepipe
-from sepipe.physics import anchor, assumed_modes, closed_loop
+from sepipe.physics import actuator as anchor, assumed_modes, closed_loop
 from sepipe.physics.statics import solve_equilibrium
 from sepipe.pipeline.parameters import to_params
 
@@ -124,8 +124,9 @@ def test_compiled_and_python_paths_agree(decay):
 
 
 @pytest.mark.parametrize("change, key", [
-    (["control.actuator=counterweight"], "control.actuator"),
-    (["control.actuator=anchor", "control.delay_s=5"], "control.delay_s"),
+    (["control.actuator=counterweight", "control.delay_s=-1"], "control.delay_s"),
+    (["control.actuator=anchor", "control.delay_s=4000"], "control.delay_s"),
+    (["control.actuator=counterweight", "case=transit_speed"], "control.actuator"),
     (["control.actuator=anchor", "control.gain=0"], "control.gain"),
     (["control.actuator=anchor", "control.max_rate_m_s=0"], "control.max_rate_m_s"),
     (["control.actuator=anchor", "model.method=fem"], "model.method"),

@@ -12,10 +12,12 @@ def _run(osc_km, controlled=True, period_h=6.0, dt_h=0.5):
     attrs = {"station_equilibrium_km": 3.0}
     if controlled:
         b = 0.1 * np.sin(t)
-        data.update({"station_quasi_static": ("time", np.full(t.size, 3.0)), "anchor_displacement": ("time", b),
-                     "anchor_rate": ("time", 2.0 * np.cos(t)), "anchor_power": ("time", -5e5 * np.cos(t) ** 2),
-                     "anchor_work": ("time", -np.linspace(0, 2e9, t.size))})
-        attrs.update({"control_actuator": "anchor", "control_gain": 0.2, "closed_loop_damping": 0.9,
+        data.update({"station_quasi_static": ("time", np.full(t.size, 3.0)), "actuator_displacement": ("time", b),
+                     "actuator_rate": ("time", 2.0 * np.cos(t)), "actuator_power": ("time", -5e5 * np.cos(t) ** 2),
+                     "actuator_work": ("time", -np.linspace(0, 2e9, t.size))})
+        attrs.update({"control_actuator": "anchor", "control_gain": 0.2, "control_delay_s": 0.0,
+                      "closed_loop_damping": 0.9, "closed_loop_max_growth_per_s": -1e-6,
+                      "rate_limited_fraction": 0.25, "stroke_limited_fraction": 0.0,
                       "stroke_exceeded": 0, "rate_exceeded": 1})
     return xr.Dataset(data, coords={"time": t}, attrs=attrs)
 
@@ -30,6 +32,7 @@ def test_windows_settling_and_peaks():
     assert m["time_below_1km_h"] == pytest.approx(last + 0.5)
     assert m["peak_stroke_km"] == pytest.approx(0.1, rel=1e-3) and m["peak_rate_m_s"] == pytest.approx(2.0)
     assert m["peak_power_kW"] == pytest.approx(500.0) and m["anchor_work_GJ"] == pytest.approx(-2.0)
+    assert m["actuator_work_GJ"] == m["anchor_work_GJ"] and m["rate_limited_fraction"] == 0.25
     assert m["rate_exceeded"] == 1.0 and m["control_actuator"] == "anchor"
 
 

@@ -2,16 +2,17 @@
 the free runs they are compared with. Thesis units (km, h, m/s, kW, GJ).
 
 The station's oscillation is its displacement minus its equilibrium: for a controlled run the equilibrium for
-the current anchor position (``station_quasi_static``), for a free one the ``station_equilibrium_km``
+the current actuator position (``station_quasi_static``), for a free one the ``station_equilibrium_km``
 attribute. Runs shorter than a window give NaN for it.
 """
 from __future__ import annotations
 
 import numpy as np
 
-COLUMNS = ("control_actuator", "control_gain", "closed_loop_damping", "amplitude_24h_km", "amplitude_72h_km",
-           "time_below_1km_h", "peak_stroke_km", "peak_rate_m_s", "peak_power_kW", "anchor_work_GJ",
-           "stroke_exceeded", "rate_exceeded")
+COLUMNS = ("control_actuator", "control_gain", "control_delay_s", "closed_loop_damping",
+           "closed_loop_max_growth_per_s", "amplitude_24h_km", "amplitude_72h_km", "time_below_1km_h",
+           "peak_stroke_km", "peak_rate_m_s", "peak_power_kW", "actuator_work_GJ", "anchor_work_GJ",
+           "rate_limited_fraction", "stroke_limited_fraction", "stroke_exceeded", "rate_exceeded")
 WINDOWS_H = (24.0, 72.0)
 SETTLED_KM = 1.0
 
@@ -35,16 +36,24 @@ def control_metrics(ds) -> dict:
     above = np.nonzero(osc >= SETTLED_KM)[0]
     out["time_below_1km_h"] = (0.0 if above.size == 0 else float(t[above[-1] + 1]) if above[-1] + 1 < t.size
                                else np.nan)
-    controlled = "anchor_displacement" in ds
+    controlled = "actuator_displacement" in ds
     nan = np.nan
+
+    def attr(name):
+        return float(ds.attrs[name]) if controlled else nan
+
+    work = float(ds["actuator_work"].values[-1] / 1e9) if controlled else nan
     out.update({
-        "control_gain": float(ds.attrs["control_gain"]) if controlled else nan,
-        "closed_loop_damping": float(ds.attrs["closed_loop_damping"]) if controlled else nan,
-        "peak_stroke_km": float(np.abs(ds["anchor_displacement"]).max()) if controlled else nan,
-        "peak_rate_m_s": float(np.abs(ds["anchor_rate"]).max()) if controlled else nan,
-        "peak_power_kW": float(np.abs(ds["anchor_power"]).max() / 1e3) if controlled else nan,
-        "anchor_work_GJ": float(ds["anchor_work"].values[-1] / 1e9) if controlled else nan,
-        "stroke_exceeded": float(ds.attrs["stroke_exceeded"]) if controlled else nan,
-        "rate_exceeded": float(ds.attrs["rate_exceeded"]) if controlled else nan,
+        "control_gain": attr("control_gain"), "control_delay_s": attr("control_delay_s"),
+        "closed_loop_damping": attr("closed_loop_damping"),
+        "closed_loop_max_growth_per_s": attr("closed_loop_max_growth_per_s"),
+        "peak_stroke_km": float(np.abs(ds["actuator_displacement"]).max()) if controlled else nan,
+        "peak_rate_m_s": float(np.abs(ds["actuator_rate"]).max()) if controlled else nan,
+        "peak_power_kW": float(np.abs(ds["actuator_power"]).max() / 1e3) if controlled else nan,
+        "actuator_work_GJ": work,
+        "anchor_work_GJ": work if out["control_actuator"] == "anchor" else nan,  # the first version's name
+        "rate_limited_fraction": attr("rate_limited_fraction"),
+        "stroke_limited_fraction": attr("stroke_limited_fraction"),
+        "stroke_exceeded": attr("stroke_exceeded"), "rate_exceeded": attr("rate_exceeded"),
     })
     return out

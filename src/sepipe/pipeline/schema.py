@@ -45,12 +45,12 @@ class Place(str, Enum):
 
 class Actuator(str, Enum):
     none = "none"  # no control (default)
-    anchor = "anchor"  # the ground end moves radially (sepipe.physics.anchor)
-    counterweight = "counterweight"  # the counterweight moves along the ribbon (not implemented yet)
+    anchor = "anchor"  # the ground end moves radially (sepipe.physics.actuator)
+    counterweight = "counterweight"  # a winch at the top moves the counterweight along the ribbon (same)
 
 
 class ControlLaw(str, Enum):
-    tension = "tension"  # anchor velocity from the anchor tension over the wave impedance (AC5)
+    tension = "tension"  # winch velocity from the tension where it acts over the wave impedance (AC5)
 
 
 class Initial(str, Enum):
@@ -154,9 +154,9 @@ class ControlConfig:
     # dimensionless; null: the gain of fastest first-mode decay, computed per run
     # (sepipe.physics.closed_loop.optimal_gain)
     gain: Optional[float] = None
-    max_stroke_km: float = 100.0  # anchor travel the actuator has (reported against, not enforced)
-    max_rate_m_s: float = 20.0  # winch speed it has (reported against, not enforced)
-    delay_s: float = 0.0  # sensor delay: only 0 (not implemented yet)
+    max_stroke_km: float = 100.0  # travel the actuator has, +- from rest (enforced: the command ramps to 0, AC11)
+    max_rate_m_s: float = 20.0  # winch speed it has (enforced: the command is clipped, AC11)
+    delay_s: float = 0.0  # mean sensor delay (s), 0 .. 3600: four first-order lags of delay/4 (AC10)
     centering_h: float = 24.0  # time constant of the slow return to the rest position
 
 

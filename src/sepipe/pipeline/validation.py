@@ -146,18 +146,16 @@ def validate_control(cfg: DictConfig) -> None:
     actuator = Actuator(c.actuator)
     if actuator is Actuator.none:
         return
-    if actuator is Actuator.counterweight:
-        raise ValueError("control.actuator: counterweight is not implemented yet; use none or anchor")
     if Motion(cfg.climber.motion) is Motion.transit:
-        raise ValueError("control.actuator: a controlled anchor with climber.motion=transit is not implemented yet")
+        raise ValueError(f"control.actuator: a controlled {actuator.value} with climber.motion=transit is not "
+                         "implemented yet")
     if Method(cfg.model.method) is not Method.assumed_modes:
-        raise ValueError("model.method: the anchor actuator needs assumed_modes (a dense model)")
+        raise ValueError(f"model.method: the {actuator.value} actuator needs assumed_modes (a dense model)")
     if c.gain is not None:
         _check("control.gain", c.gain, 0.0, 100.0, lo_open=True)
     _check("control.max_stroke_km", c.max_stroke_km, 0.0, 1.0e4, lo_open=True)
     _check("control.max_rate_m_s", c.max_rate_m_s, 0.0, 1.0e4, lo_open=True)
-    if c.delay_s != 0.0:
-        raise ValueError(f"control.delay_s: a sensor delay is not implemented yet; must be 0 (got {c.delay_s:g})")
+    _check("control.delay_s", c.delay_s, 0.0, 3600.0)
     _check("control.centering_h", c.centering_h, 0.0, 1.0e5, lo_open=True)
     if cfg.sim.solver != "DOP853":
         raise ValueError(f"sim.solver: a controlled run integrates with DOP853 (got {cfg.sim.solver})")

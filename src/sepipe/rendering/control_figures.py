@@ -115,7 +115,7 @@ def plot_controlled(datasets, labels, path) -> Path:
     ----------
     datasets : sequence of xarray.Dataset
         Runs (``time``, ``station_displacement``; controlled: ``station_quasi_static``,
-        ``anchor_displacement``, ``anchor_rate``).
+        ``actuator_displacement``, ``actuator_rate``).
     labels : sequence of str
         Legend label of each run, e.g. ``"free"``, ``"anchor, g = 0.178"``.
     path : str or pathlib.Path
@@ -137,9 +137,9 @@ def plot_controlled(datasets, labels, path) -> Path:
         envelope = _envelope(ds, osc)
         top.plot(t, envelope, color=color, lw=1.6, label=label)
         lowest = min(lowest, float(np.nanmin(envelope, initial=np.inf)))
-        if "anchor_displacement" in ds:
-            mid.plot(t, ds["anchor_displacement"].values, color=color, lw=1.0, label=label)
-            bottom.plot(t, ds["anchor_rate"].values, color=color, lw=1.0, label=label)
+        if "actuator_displacement" in ds:
+            mid.plot(t, ds["actuator_displacement"].values, color=color, lw=1.0, label=label)
+            bottom.plot(t, ds["actuator_rate"].values, color=color, lw=1.0, label=label)
             limits = limits or run_limits(ds)
             controlled += 1
     top.axhline(SETTLED_KM, color="0.3", lw=0.8, ls=":", label=f"{SETTLED_KM:g} km")

@@ -1,0 +1,41 @@
+"""Compiled right-hand side of the controlled ribbon (AC2-AC11) for CyRK's DOP853 (numba, cached).
+
+The same equations as :meth:`sepipe.physics.actuator.ActuatorSystem.rhs` with M_b^-1 precomputed: state
+y = (q, b, qdot, bdot, z_1..z_k, W) (m, m/s, N, J); ``shift`` the points b moves (AC1); ``law`` =
+(F_0, kappa, C, max rate, max stroke, stroke zone, k / tau) of eqs. (AC4-AC11). SI units.
+"""
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+
+@numba.njit(cache=True)
+def rhs_inplace(dy, t, y, r0, J, w, shift, K, g_el, Minv, alpha, om2, mu, law, lags):
+    """y' into ``dy``: (qdot, bdot, accelerations, sensor rates, F bdot)."""
+    n = g_el.size
+    n1 = n + 1
+    q = y[:n].copy()
+    b, bdot = y[n], y[n1 + n]
+    r = r0 + shift * b + J @ q
+    wf = w * (om2 * r - mu / (r * r))
+    Q = np.empty(n1)
+    Q[:n] = J.T @ wf - g_el - K @ q
+    Q[n] = (shift * wf).sum()
+    Ta = Q[n] - alpha @ Q[:n]
+    Tm = y[2 * n1 + lags - 1] if lags > 0 else Ta
+    F0, kappa, c, vmax, smax, zone = law[0], law[1], law[2], law[3], law[4], law[5]
+    u = (Tm + F0 - kappa * b) / c
+    hi, lo = vmax, -vmax
+    if np.isfinite(smax):
+        hi = vmax * min(1.0, (smax - b) / zone)
+        lo = -vmax * min(1.0, (smax + b) / zone)
+    v = min(max(u, lo), hi)
+    F = F0 - kappa * b - c * bdot + (Tm - Ta) + c * (v - u)
+    Q[n] += F
+    dy[:n1] = y[n1:2 * n1]
+    dy[n1:2 * n1] = Minv @ Q
+    for i in range(lags):
+        prev = Ta if i == 0 else y[2 * n1 + i - 1]
+        dy[2 * n1 + i] = law[6] * (prev - y[2 * n1 + i])
+    dy[2 * n1 + lags] = F * bdot

@@ -1,0 +1,61 @@
+"""Issue 11, the counterweight winch (docs/derivation.md, 10): closed-loop first mode, static compensation
+and optimum against an independent continuum solver (tests/independent/counterweight_eigen.py, shooting and
+Chebyshev collocation, written without access to this code)."""
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import sepipe
+from sepipe.physics import actuator, assumed_modes, closed_loop
+from sepipe.physics.statics import solve_equilibrium
+from sepipe.pipeline.parameters import to_params
+
+INDEPENDENT = Path(__file__).parent / "independent"
+REFERENCE = json.loads((INDEPENDENT / "counterweight_eigen.json").read_text())
+
+
+@pytest.fixture(scope="module")
+def system():
+    """Consistent preset, legendre_log N = 12, the reference's centering time 86400 s."""
+    p = to_params(sepipe.compose(["constants=consistent"]))
+    model = assumed_modes.build(p, 12, basis="legendre_log")
+    fb = actuator.Feedback("tension", 1.0, centering_s=86400.0)
+    return actuator.ActuatorSystem(model, fb, solve_equilibrium(model).q, site="counterweight")
+
+
+def test_impedance_and_static_compensation(system):
+    assert system.Z == pytest.approx(REFERENCE["Z_L"], rel=1e-12)
+    assert system.static_rise == pytest.approx(REFERENCE["k_c"], rel=1e-6)
+
+
+def test_open_loop_periods(system):
+    T = 2 * np.pi / closed_loop.open_loop(system, 3).imag / 3600.0
+    np.testing.assert_allclose(T, REFERENCE["open_loop_periods_h"], rtol=1e-8)
+
+
+@pytest.mark.parametrize("case", REFERENCE["cases"], ids=lambda c: f"g{c['gain']}")
+def test_first_mode_matches_the_independent_continuum_solver(system, case):
+    lam = closed_loop.locus(system, np.linspace(0.0, case["gain"], 61), 1).eigenvalue[-1, 0]
+    ref = complex(case["lambda_re"], case["lambda_im"])
+    assert abs(lam - ref) < 1e-6 * abs(ref)
+
+
+def test_optimal_gain_matches(system):
+    g, lam = closed_loop.optimal_gain(system)
+    opt = REFERENCE["optimal"]
+    assert g == pytest.approx(opt["gain"], rel=1e-3)  # the maximum is flat in g
+    assert lam.real == pytest.approx(opt["lambda_re"], rel=1e-6)  # measured 2e-10: the decay rate is the target
+    assert lam.imag == pytest.approx(opt["lambda_im"], rel=1e-5)  # measured 2.5e-6, from the 1.6e-5 in g
+
+
+def test_independent_solver_runs_live():
+    sys.path.insert(0, str(INDEPENDENT))
+    try:
+        import counterweight_eigen
+    finally:
+        sys.path.pop(0)
+    ref = next(c for c in REFERENCE["cases"] if c["gain"] == 1)
+    assert counterweight_eigen.first_mode(1.0) == pytest.approx(complex(ref["lambda_re"], ref["lambda_im"]), rel=1e-9)
