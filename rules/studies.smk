@@ -1,6 +1,6 @@
 # Stage 6, studies beyond the thesis (report/STUDIES.md), each under its study's preset (workflow/pipeline.yaml:
-# studies): moving climbers (thesis 5.2, issue 10) and oscillation control at the anchor (Edwards' claim,
-# issue 11). The runs come from simulate_case/extract_metrics.
+# studies): moving climbers (thesis 5.2, issue 10) and oscillation control at the anchor and the counterweight
+# (Edwards' claim, issue 11). The runs come from simulate_case/extract_metrics.
 
 TRANSIT_METRICS = metrics_of(TRANSIT_RUNS)
 CONTROL_METRICS = metrics_of(CONTROL_RUNS)
@@ -29,6 +29,7 @@ rule compute_control_locus:
     output:
         locus="data/studies/control_locus.csv",
         best="data/studies/control_best_gain.csv",
+        delay="data/studies/control_delay.csv",
     log:
         "logs/compute_control_locus.log",
     params:
@@ -58,6 +59,7 @@ rule make_studies_report:
         control_metrics=CONTROL_METRICS,
         locus=rules.compute_control_locus.output.locus,
         best=rules.compute_control_locus.output.best,
+        delay=rules.compute_control_locus.output.delay,
         **CONTROL_FIGURES,
         code=ANALYSIS_CODE + RENDERING_CODE,
     output:
