@@ -14,9 +14,10 @@ sweep_values:
   transit_upper: [descend]
   transit_departure: [0.0, 2.877]
   transit_pair: [0.0, 2.877]
-  control_offset: [free, anchor]
+  control_offset: [free, anchor, counterweight]
   control_counterweight: [free_cw-0.95, anchor_cw-0.95]
-# the transit study on short trips: 3000 km below the station (upper ribbon: 1000 km below the counterweight)
+  control_transit: [free, counterweight]
+# the studies on short trips: 3000 km below the station (upper ribbon: 1000 km below the counterweight)
 studies:
   transit:
     preset: thesis
@@ -24,7 +25,9 @@ studies:
     overrides: [climber.start_at=null, climber.start_km=31617, sim.after_arrival_h=6]
   control:
     preset: consistent
-    cases: [control_offset, control_counterweight]
+    cases: [control_offset, control_counterweight, control_transit]
+    # the transit case on a short trip (the keys do nothing for the other cases, whose climber does not move)
+    overrides: [climber.end_km=3000, sim.after_arrival_h=1]
 analysis:
   convergence:
     fem_modes_elements: [100, 200]

@@ -18,7 +18,8 @@ def _run(osc_km, controlled=True, period_h=6.0, dt_h=0.5):
         attrs.update({"control_actuator": "anchor", "control_gain": 0.2, "control_delay_s": 0.0,
                       "closed_loop_damping": 0.9, "closed_loop_max_growth_per_s": -1e-6,
                       "rate_limited_fraction": 0.25, "stroke_limited_fraction": 0.0,
-                      "stroke_exceeded": 0, "rate_exceeded": 1})
+                      "stroke_exceeded": 0, "rate_exceeded": 1, "control_gain_optimal": 1,
+                      "config_yaml": "control: {max_stroke_km: 100.0, max_rate_m_s: 20.0, centering_h: 24.0}"})
     return xr.Dataset(data, coords={"time": t}, attrs=attrs)
 
 
@@ -33,6 +34,7 @@ def test_windows_settling_and_peaks():
     assert m["peak_stroke_km"] == pytest.approx(0.1, rel=1e-3) and m["peak_rate_m_s"] == pytest.approx(2.0)
     assert m["peak_power_kW"] == pytest.approx(500.0) and m["anchor_work_GJ"] == pytest.approx(-2.0)
     assert m["actuator_work_GJ"] == m["anchor_work_GJ"] and m["rate_limited_fraction"] == 0.25
+    assert m["max_stroke_km"] == 100.0 and m["centering_h"] == 24.0 and m["control_gain_optimal"] == 1.0
     assert m["rate_exceeded"] == 1.0 and m["control_actuator"] == "anchor"
 
 

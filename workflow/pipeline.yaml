@@ -18,9 +18,9 @@ studies:
     preset: thesis
     cases: [transit_speed, transit_mass, transit_upper, transit_departure, transit_pair]
     overrides: []
-  control:  # the anchor paid out in proportion to its tension (Edwards' claim): gain locus, +40 km, counterweight
+  control:  # Edwards' claim: anchor and counterweight winch; gain locus, delay, +40 km, counterweight, transit
     preset: consistent
-    cases: [control_offset, control_counterweight]
+    cases: [control_offset, control_counterweight, control_transit]
     overrides: []
 # parameters of the analysis rules
 analysis:

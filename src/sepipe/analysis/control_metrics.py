@@ -8,11 +8,14 @@ attribute. Runs shorter than a window give NaN for it.
 from __future__ import annotations
 
 import numpy as np
+import yaml
 
 COLUMNS = ("control_actuator", "control_gain", "control_delay_s", "closed_loop_damping",
            "closed_loop_max_growth_per_s", "amplitude_24h_km", "amplitude_72h_km", "time_below_1km_h",
            "peak_stroke_km", "peak_rate_m_s", "peak_power_kW", "actuator_work_GJ", "anchor_work_GJ",
-           "rate_limited_fraction", "stroke_limited_fraction", "stroke_exceeded", "rate_exceeded")
+           "rate_limited_fraction", "stroke_limited_fraction", "stroke_exceeded", "rate_exceeded",
+           "control_gain_optimal", "max_stroke_km", "max_rate_m_s", "centering_h")
+SETTINGS = ("max_stroke_km", "max_rate_m_s", "centering_h")  # control.* keys of the run's config, as columns
 WINDOWS_H = (24.0, 72.0)
 SETTLED_KM = 1.0
 
@@ -55,5 +58,9 @@ def control_metrics(ds) -> dict:
         "rate_limited_fraction": attr("rate_limited_fraction"),
         "stroke_limited_fraction": attr("stroke_limited_fraction"),
         "stroke_exceeded": attr("stroke_exceeded"), "rate_exceeded": attr("rate_exceeded"),
+        "control_gain_optimal": attr("control_gain_optimal"),
     })
+    control = yaml.safe_load(ds.attrs["config_yaml"]).get("control", {}) if controlled and "config_yaml" in ds.attrs \
+        else {}
+    out.update({key: float(control[key]) if key in control else nan for key in SETTINGS})
     return out

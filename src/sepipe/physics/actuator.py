@@ -134,6 +134,11 @@ class ActuatorSystem:
         self.set_gain(feedback.gain)
 
     @property
+    def T_static(self) -> float:
+        """T_0 = -F_0 (N): the tension at the actuator in the reference equilibrium."""
+        return -self.F0
+
+    @property
     def Z0(self) -> float:
         """The impedance the gain is scaled by (kg/s); the name of the anchor-only first version."""
         return self.Z

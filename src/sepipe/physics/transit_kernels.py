@@ -104,33 +104,42 @@ def jet(s, seg, kind, beta, wav, coef, end, L01, L02):
 
 
 @numba.njit(cache=True)
-def evaluate(t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, F, P, rc, rdot):
-    """qddot (MC6), drive force F (N, MC8), power P (W, MC9), radius r_c and rdot_c of every climber at (t, y);
-    written into qdd (n,) and F, P, rc, rdot (k,). geo = (L01, L02, R, 1 + eps0, Omega^2, mu)."""
-    n, k = b.size, m.size
+def _climbers(t, q, qd, m, seg, prof, kind, beta, wav, coef, end, geo, on_b, JT, rc, rdot, b_c, a_tr, f_c, v_c):
+    """Per climber at (t, q, qd): rows JT (k, n), r_c (MC2), b_c, rdot_c (MC3), a_c (MC5), f(r_c), s'. With
+    n = 2N + 1 (a controlled ribbon, controlled_transit) the last row entry is ``on_b``."""
     L01, L02, R, one, om2, mu = geo[0], geo[1], geo[2], geo[3], geo[4], geo[5]
-    q, qd = y[:n].copy(), y[n:2 * n].copy()  # contiguous, whatever layout the solver passes
-    r = r0 + J @ q
-    X = A @ (w * (om2 * r - mu / (r * r))) - b - C @ q
-    JT = np.empty((k, n))
-    u, v_c, b_c = np.empty(k), np.empty(k), np.empty(k)
-    a_tr, f_c = np.empty(k), np.empty(k)
-    for c in range(k):
+    N2 = 2 * end.size
+    for c in range(m.size):
         tau = t - prof[c, 0]
         s = prof[c, 1] + prof[c, 2] * tau + 0.5 * prof[c, 3] * tau * tau
         v = prof[c, 2] + prof[c, 3] * tau
         j, dj, ddj = jet(s, seg[c], kind, beta, wav, coef, end, L01, L02)
-        JT[c] = j
-        rc[c] = R + one * s + j @ q  # (MC2)
-        b_c[c] = one + dj @ q
-        rdot[c] = j @ qd + b_c[c] * v  # (MC3)
-        a_tr[c] = 2.0 * v * (dj @ qd) + v * v * (ddj @ q) + b_c[c] * prof[c, 3]  # (MC5)
+        JT[c, :N2] = j
+        if JT.shape[1] > N2:
+            JT[c, N2] = on_b
+        rc[c] = R + one * s + JT[c] @ q  # (MC2)
+        b_c[c] = one + dj @ q[:N2]
+        rdot[c] = JT[c] @ qd + b_c[c] * v  # (MC3)
+        a_tr[c] = 2.0 * v * (dj @ qd[:N2]) + v * v * (ddj @ q[:N2]) + b_c[c] * prof[c, 3]  # (MC5)
         f_c[c] = om2 * rc[c] - mu / (rc[c] * rc[c])
-        u[c] = m[c] * (f_c[c] - a_tr[c])
         v_c[c] = v
+
+
+@numba.njit(cache=True)
+def evaluate(t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, F, P, rc, rdot):
+    """qddot (MC6), drive force F (N, MC8), power P (W, MC9), radius r_c and rdot_c of every climber at (t, y);
+    written into qdd (n,) and F, P, rc, rdot (k,). geo = (L01, L02, R, 1 + eps0, Omega^2, mu)."""
+    n, k = b.size, m.size
+    om2, mu = geo[4], geo[5]
+    q, qd = y[:n].copy(), y[n:2 * n].copy()  # contiguous, whatever layout the solver passes
+    r = r0 + J @ q
+    X = A @ (w * (om2 * r - mu / (r * r))) - b - C @ q
+    JT = np.empty((k, n))
+    b_c, a_tr, f_c, v_c = np.empty(k), np.empty(k), np.empty(k), np.empty(k)
+    _climbers(t, q, qd, m, seg, prof, kind, beta, wav, coef, end, geo, 0.0, JT, rc, rdot, b_c, a_tr, f_c, v_c)
     Jc = np.ascontiguousarray(JT.T)
     Z = Minv @ Jc
-    X += Z @ u
+    X += Z @ (m * (f_c - a_tr))
     S = Jc.T @ Z
     for c in range(k):
         S[c, c] += 1.0 / m[c]
@@ -138,6 +147,50 @@ def evaluate(t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef,
     for c in range(k):
         F[c] = m[c] * (JT[c] @ qdd + a_tr[c] - f_c[c])
         P[c] = F[c] * b_c[c] * v_c[c]
+
+
+@numba.njit(cache=True)
+def controlled_rhs_inplace(dy, t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo,
+                           on_b, law, ref_s, ref_dT):
+    """y' for y = (q, b, qdot, bdot, W_1..W_k, W_act) of :class:`sepipe.physics.controlled_transit.ControlledTransit`
+    (AC13-AC15): the augmented ribbon (n = 2N + 1, b last) with the actuator's force on b. ``law`` = (T_0, kappa,
+    C, max rate, max stroke, stroke zone); ``ref_s``, ``ref_dT`` (k, n_ref): each climber's reference table."""
+    n, k = b.size, m.size
+    om2, mu = geo[4], geo[5]
+    q, qd = y[:n].copy(), y[n:2 * n].copy()
+    r = r0 + J @ q
+    X = A @ (w * (om2 * r - mu / (r * r))) - b - C @ q
+    JT = np.empty((k, n))
+    rc, rdot, b_c, a_tr, f_c, v_c = np.empty(k), np.empty(k), np.empty(k), np.empty(k), np.empty(k), np.empty(k)
+    _climbers(t, q, qd, m, seg, prof, kind, beta, wav, coef, end, geo, on_b, JT, rc, rdot, b_c, a_tr, f_c, v_c)
+    Jc = np.ascontiguousarray(JT.T)
+    Z = Minv @ Jc
+    X += Z @ (m * (f_c - a_tr))
+    zb = Minv[:, n - 1].copy()
+    S = Jc.T @ Z
+    for c in range(k):
+        S[c, c] += 1.0 / m[c]
+    X = X - Z @ np.linalg.solve(S, Jc.T @ X)
+    zb = zb - Z @ np.linalg.solve(S, Jc.T @ zb)
+    Ta = X[n - 1] / zb[n - 1]
+    Tref = law[0]
+    for c in range(k):
+        tau = t - prof[c, 0]
+        s = prof[c, 1] + prof[c, 2] * tau + 0.5 * prof[c, 3] * tau * tau
+        Tref += np.interp(s, ref_s[c], ref_dT[c])
+    bb, bd = q[n - 1], qd[n - 1]
+    u = (Ta - Tref - law[1] * bb) / law[2]
+    hi, lo = law[3], -law[3]
+    if np.isfinite(law[4]):
+        hi = law[3] * min(1.0, (law[4] - bb) / law[5])
+        lo = -law[3] * min(1.0, (law[4] + bb) / law[5])
+    Fa = -Ta + law[2] * (min(max(u, lo), hi) - bd)
+    qdd = X + zb * Fa
+    dy[:n] = qd
+    dy[n:2 * n] = qdd
+    for c in range(k):
+        dy[2 * n + c] = m[c] * (JT[c] @ qdd + a_tr[c] - f_c[c]) * b_c[c] * v_c[c]
+    dy[2 * n + k] = Fa * bd
 
 
 @numba.njit(cache=True)

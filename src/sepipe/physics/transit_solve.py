@@ -37,6 +37,7 @@ class TransitRun:
     events: np.ndarray  # interval boundaries used (s): breakpoints and kink crossings
     nfev: int
     integrator: str = ""
+    extra_work: np.ndarray | None = None  # (j, nt) J: works beyond the drives' (a controlled ribbon's actuator)
 
 
 def event_times(system: TransitSystem, duration_s: float) -> np.ndarray:
@@ -75,7 +76,8 @@ class _Scipy:
         out = np.empty((4, sy.m.size, ts.size))
         for i, t in enumerate(ts):
             q, qdot = Y[:n, i], Y[n:2 * n, i]
-            _, out[0, :, i], out[1, :, i] = sy.evaluate(t, q, qdot, segs)
+            _, out[0, :, i], P = sy.evaluate(t, q, qdot, segs)
+            out[1, :, i] = P[:sy.m.size]
             _, out[2, :, i], _, out[3, :, i], _, _ = sy.kinematics(t, q, qdot, segs)
         return out
 
@@ -123,6 +125,42 @@ class _Cyrk:
         return self.tk.outputs(np.ascontiguousarray(ts), np.ascontiguousarray(Y), *self._args(segs, ta, tb))
 
 
+class _CyrkControlled(_Cyrk):
+    """The compiled path of a controlled ribbon (:class:`~sepipe.physics.controlled_transit.ControlledTransit`):
+    its kernel on the augmented ribbon, rows packed from the ribbon's family; outputs from the Python path."""
+
+    def __init__(self, system):
+        import CyRK
+        import numba
+
+        from . import transit_kernels as tk
+
+        self.tk, self.system = tk, system
+        model, p = system.model, system.model.params
+        basis, N, first = system.compiled_family
+        cho = sla.cho_factor(model.M)
+        c = np.ascontiguousarray
+        self.fixed = (c(model.r0), c(model.J), c(model.w), c(sla.cho_solve(cho, model.J.T)),
+                      sla.cho_solve(cho, model.g_el), c(sla.cho_solve(cho, model.K)),
+                      c(sla.cho_solve(cho, np.eye(model.n))), c(system.m))
+        ratio = (p.R + p.L01 * system.one) / p.R
+        self.packed = tk.pack_rows(basis, N, first, ratio) + (
+            np.array([p.L01, p.L02, p.R, system.one, system.om2, system.mu]),) + system.kernel_args()
+        self.name = f"CyRK {CyRK.__version__} DOP853 + numba {numba.__version__} RHS"
+
+    def solve(self, segs, ta, tb, y, t_eval, rtol, atol):
+        from CyRK import pysolve_ivp
+
+        res = pysolve_ivp(self.tk.controlled_rhs_inplace, (float(ta), float(tb)), np.ascontiguousarray(y),
+                          method="DOP853", t_eval=t_eval, args=self._args(segs, ta, tb), rtol=rtol, atol=atol,
+                          pass_dy_as_arg=True)
+        ok = res.success and res.y.shape == (y.size, t_eval.size)
+        return (res.y if ok else None), int(12 * res.steps_taken), res.message
+
+    def outputs(self, segs, ta, tb, ts, Y):
+        return _Scipy(self.system).outputs(segs, ta, tb, ts, Y)
+
+
 def simulate(system: TransitSystem, q0, qdot0, duration_s: float, n_out: int, rtol: float = 1e-9,
              atol_m: float = 1e-4, atol_J: float = 1e-3, backend: str = "auto") -> TransitRun:
     """Integrate (MC6) with DOP853 from (q0, qdot0) at t = 0 and sample ``n_out`` times in [0, duration].
@@ -135,21 +173,24 @@ def simulate(system: TransitSystem, q0, qdot0, duration_s: float, n_out: int, rt
     """
     if backend not in BACKENDS:
         raise ValueError(f"sim.backend: must be one of {', '.join(BACKENDS)} (got {backend!r})")
-    compiled_ok = system.rows.family is not None and not system.model.sparse
+    controlled = getattr(system, "compiled_family", None) is not None
+    compiled_ok = (system.rows.family is not None or controlled) and not system.model.sparse
     if backend == "cyrk" and not compiled_ok:
         raise ValueError("sim.backend: cyrk needs an assumed-modes ribbon (model.method=assumed_modes)")
-    path = _Cyrk(system) if backend == "cyrk" or (backend == "auto" and compiled_ok) else _Scipy(system)
+    fast = _CyrkControlled if controlled else _Cyrk
+    path = fast(system) if backend == "cyrk" or (backend == "auto" and compiled_ok) else _Scipy(system)
     n, k = system.model.n, system.m.size
+    n_work = getattr(system, "n_work", k)  # a controlled ribbon adds its actuator's work (controlled_transit)
     t_out = np.linspace(0.0, duration_s, n_out)
     edges = np.concatenate([[0.0], event_times(system, duration_s), [duration_s]])
-    atol = np.concatenate([np.full(n, atol_m), np.full(n, atol_m * 1e-2), np.full(k, atol_J)])
-    y = np.concatenate([np.asarray(q0, float), np.asarray(qdot0, float), np.zeros(k)])
-    Y, OUT, nfev, segs_prev = np.empty((2 * n + k, n_out)), np.empty((4, k, n_out)), 0, None
+    atol = np.concatenate([np.full(n, atol_m), np.full(n, atol_m * 1e-2), np.full(n_work, atol_J)])
+    y = np.concatenate([np.asarray(q0, float), np.asarray(qdot0, float), np.zeros(n_work)])
+    Y, OUT, nfev, segs_prev = np.empty((2 * n + n_work, n_out)), np.empty((4, k, n_out)), 0, None
     for i, (ta, tb) in enumerate(zip(edges[:-1], edges[1:])):
         segs = system.segments(0.5 * (ta + tb))
         if segs_prev is not None and segs != segs_prev:
             qdot, dW = system.jump(ta, y[:n], y[n:2 * n], segs_prev, segs)
-            y = np.concatenate([y[:n], qdot, y[2 * n:] + dW])
+            y = np.concatenate([y[:n], qdot, y[2 * n:2 * n + k] + dW, y[2 * n + k:]])
         segs_prev = segs
         last = i == edges.size - 2
         sel = np.nonzero((t_out >= ta) & ((t_out < tb) | (last & (t_out <= tb))))[0]
@@ -162,10 +203,11 @@ def simulate(system: TransitSystem, q0, qdot0, duration_s: float, n_out: int, rt
         if sel.size:
             OUT[:, :, sel] = path.outputs(segs, ta, tb, t_out[sel], Y[:, sel])
         y = sol[:, -1]
-    q, qdot, W = Y[:n], Y[n:2 * n], Y[2 * n:]
+    q, qdot, W, W_extra = Y[:n], Y[n:2 * n], Y[2 * n:2 * n + k], Y[2 * n + k:]
     s, v = (np.array([getattr(tr, f)(t_out) for tr in system.transits]) for f in ("position", "speed"))
     F, P, r, rdot = OUT
     E = np.array([system.model.energy(q[:, j], qdot[:, j]) + system.climber_energy(r[:, j], rdot[:, j])
                   for j in range(n_out)])
     return TransitRun(t=t_out, q=q, qdot=qdot, position=s, speed=v, radius=r, force=F, power=P, work=W,
-                      energy=E, events=edges[1:-1], nfev=nfev, integrator=f"{path.name}, rtol {rtol:g}")
+                      energy=E, events=edges[1:-1], nfev=nfev, integrator=f"{path.name}, rtol {rtol:g}",
+                      extra_work=W_extra)

@@ -67,8 +67,7 @@ def simulate_control(cfg: DictConfig, build_model, initial_state) -> xr.Dataset:
     mo = checked_modes(cfg, model, eq.q, cfg.model.n_linear_modes)
     q0, v0 = initial_state(cfg, model, eq.q, mo)
     system, optimal = build_system(cfg, model, eq.q)
-    first = closed_loop.locus(system, np.linspace(0.0, system.gain, 41), 1).eigenvalue[-1, 0]
-    growth = float(np.linalg.eigvals(system.state_matrix()).real.max())
+    first, growth = first_mode(system)
     n, k, n_out = model.n, system.lags, int(round(s.duration_h * 60.0 / s.output_step_min)) + 1
     t = np.linspace(0.0, s.duration_h * HOUR, n_out)
     z0 = system.initial_sensor(q0, 0.0)
@@ -83,6 +82,24 @@ def simulate_control(cfg: DictConfig, build_model, initial_state) -> xr.Dataset:
     F = system.F0 - system.kappa * b - system.c * bdot + (Tm - Ta) + system.c * (cmd - raw)
     E = np.array([system.energy(X[:-1, j]) for j in range(n_out)])
     ds = run_dataset(cfg, model, eq, mo, Trajectory(t, q, qdot, nfev, integrator), energy=E)
+    station_eq = model.probes["station"] @ eq.q + system.static_shift("station") * b
+    ds = add_actuator(ds, system, optimal, first, growth, b, bdot, cmd, raw, F, Ta, W, station_eq)
+    balance = float(np.max(np.abs(E - E[0] - W)) / max(np.max(np.abs(W)), 1.0))
+    ds.attrs.update({"energy_balance_relative": balance, "energy_drift_relative": balance})
+    return ds
+
+
+def first_mode(system) -> tuple[complex, float]:
+    """The closed-loop first mode at the system's gain, and the largest real part over all its modes (1/s)."""
+    first = closed_loop.locus(system, np.linspace(0.0, system.gain, 41), 1).eigenvalue[-1, 0]
+    return first, float(np.linalg.eigvals(system.state_matrix()).real.max())
+
+
+def add_actuator(ds: xr.Dataset, system, optimal: bool, first: complex, growth: float, b, bdot, cmd, raw, F, Ta, W,
+                 station_eq) -> xr.Dataset:
+    """``ds`` (a run on the ribbon's coordinates) with the actuator's displacement ``b`` (m) added where it moves
+    absolute positions, the actuator's variables and attributes (module docstring). ``station_eq`` (m): the
+    station's equilibrium for the current b along time."""
     shift = b / KM
     if system.site == "anchor":
         for name in ("station_displacement", "station_above_geo", "counterweight_displacement"):
@@ -90,7 +107,6 @@ def simulate_control(cfg: DictConfig, build_model, initial_state) -> xr.Dataset:
         ds["lower_field"] = ds["lower_field"] + shift[:, None]
     else:
         ds["counterweight_displacement"] = ds["counterweight_displacement"] + shift
-    station_eq = model.probes["station"] @ eq.q + system.static_shift("station") * b
     what = "anchor displacement (outward)" if system.site == "anchor" else "paid-out counterweight tether"
     new = {
         "actuator_displacement": _var("time", shift, "km", what),
@@ -106,7 +122,6 @@ def simulate_control(cfg: DictConfig, build_model, initial_state) -> xr.Dataset:
     if system.site == "anchor":
         new.update({f"anchor_{a}": new[f"actuator_{a}"] for a in ANCHOR_ALIASES})
     ds = ds.assign(new)
-    balance = float(np.max(np.abs(E - E[0] - W)) / max(np.max(np.abs(W)), 1.0))
     fb = system.fb
     hi_rate = np.abs(raw) > fb.max_rate_m_s
     clipped = np.abs(cmd - raw) > 1e-12 * fb.max_rate_m_s
@@ -121,6 +136,5 @@ def simulate_control(cfg: DictConfig, build_model, initial_state) -> xr.Dataset:
         "stroke_exceeded": int(np.abs(b).max() > fb.max_stroke_m * (1 + 1e-3)),
         # b follows the clipped command in m_res / C, which DOP853 resolves to about 1 % where saturated
         "rate_exceeded": int(np.abs(bdot).max() > fb.max_rate_m_s * (1 + 1e-2)),
-        "energy_balance_relative": balance, "energy_drift_relative": balance,
     })
     return ds

@@ -14,6 +14,11 @@ Attributes: ``max_stress_Pa`` / ``min_stress_Pa`` (bounds over the run: the quas
 snapshots and the fine elements, plus / minus the largest dynamic stress over every sample), ``design_stress_Pa``
 (E eps0), ``stress_margin``, ``stress_exceeded`` and ``ribbon_slack`` (1 or 0: max above (1 + margin) E eps0,
 min <= 0), ``energy_balance_relative`` (max |E - E0 - W| / max |W|).
+
+With ``control.actuator`` = anchor | counterweight the climbers move on the controlled ribbon of
+:mod:`sepipe.physics.controlled_transit` (the law answers the oscillation about the climbers' quasi-static
+state); the run then also has the actuator's variables and attributes of :mod:`sepipe.pipeline.control_run`,
+``station_quasi_static`` includes the static effect of the actuator's displacement, and W includes its work.
 """
 from __future__ import annotations
 
@@ -23,13 +28,14 @@ import numpy as np
 import xarray as xr
 from omegaconf import DictConfig
 
-from ..physics import climbers, fem, transit_solve, transit_stress
+from ..physics import climbers, controlled_transit, fem, transit_solve, transit_stress
 from ..physics.integrate import Trajectory
 from ..physics.params import HOUR, KM
 from ..physics.statics import solve_equilibrium
 from .dataset import _var, run_dataset
 from .parameters import to_params
-from .schema import Basis, Initial, Method
+from . import control_run
+from .schema import Actuator, Basis, Initial, Method
 from .stability import checked_modes
 from .validation import transits
 
@@ -53,11 +59,18 @@ def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
     else:
         q0 = np.zeros(model.n)
     n_out = int(round(s.duration_h * 60.0 / s.output_step_min)) + 1
-    run = transit_solve.simulate(system, q0, np.zeros(model.n), s.duration_h * HOUR, n_out, rtol=s.rtol,
+    controlled = Actuator(cfg.control.actuator) is not Actuator.none
+    moving, x0 = system, q0
+    if controlled:  # b appended to the coordinates (AC13)
+        act, optimal = control_run.build_system(cfg, model, eq.q)
+        moving = controlled_transit.ControlledTransit(act, system.rows, moves, system.m)
+        x0 = np.append(q0, 0.0)
+    run = transit_solve.simulate(moving, x0, np.zeros(x0.size), s.duration_h * HOUR, n_out, rtol=s.rtol,
                                  atol_m=s.atol_m, backend=s.backend)
-    traj = Trajectory(run.t, run.q, run.qdot, run.nfev, f"{run.integrator} (moving climbers)")
+    n = model.n
+    traj = Trajectory(run.t, run.q[:n], run.qdot[:n], run.nfev, f"{run.integrator} (moving climbers)")
     energy = run.energy - run.energy[0]  # ribbon and climbers (MC10); its change is the drive work (MC11)
-    work = run.work.sum(axis=0)
+    work = run.work.sum(axis=0) + (run.extra_work.sum(axis=0) if controlled else 0.0)
     ds = run_dataset(cfg, model, eq, checked_modes(cfg, model, eq.q, cfg.model.n_linear_modes), traj, energy=run.energy)
     design = p.E * p.eps0
     q_qs = transit_stress.quasi_static(system, run.position, eq.q)
@@ -66,7 +79,7 @@ def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
     grid = fem.nodes(p, FINE_ELEMENTS)
     mids = 0.5 * (grid[1:] + grid[:-1])  # one point per fine element: every element strain is seen
     samples = np.unique(np.round(np.linspace(0, n_out - 1, N_SNAPSHOTS)).astype(int))
-    st = transit_stress.stress(system, fine, run.position, run.q, q_qs, np.concatenate([s_grid, mids]), samples)
+    st = transit_stress.stress(system, fine, run.position, run.q[:n], q_qs, np.concatenate([s_grid, mids]), samples)
     field = st["field"][:, :s_grid.size]
     top = float(st["quasi_static_max"].max() + st["dynamic_max"])  # bounds (Pa): quasi-static extreme + dynamic
     bottom = float(st["quasi_static_min"].min() - st["dynamic_max"])
@@ -83,6 +96,8 @@ def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
         "station_quasi_static": _var("time", model.probes["station"] @ q_qs / KM, "km",
                                      "station displacement in equilibrium with the climbers held in place"),
     })
+    if controlled:
+        ds = _add_actuator(ds, moving, act, optimal, run, model.probes["station"] @ q_qs)
     ds = ds.assign_coords(
         stress_time=("stress_time", run.t[samples] / HOUR, {"units": "h", "long_name": "stress snapshot time"}),
         s=("s", s_grid / KM, {"units": "km", "long_name": "unstretched coordinate from the ground"}))
@@ -104,6 +119,21 @@ def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
                     top, design)
     return ds
 
+
+
+def _add_actuator(ds, moving, act, optimal, run, station_qs):
+    """The actuator's variables and attributes (:func:`sepipe.pipeline.control_run.add_actuator`) of a controlled
+    transit ``run``; ``station_qs`` (m): the station's quasi-static displacement for b = 0."""
+    n = act.model.n
+    b, bdot = run.q[n], run.qdot[n]
+    segs_at = [moving.segments(t) for t in run.t]
+    FT = np.array([moving.actuator_force(t, run.q[:, j], run.qdot[:, j], segs_at[j]) for j, t in enumerate(run.t)])
+    F, Ta = FT[:, 0], FT[:, 1]
+    cmd, raw = np.array([moving.command(t, b[j], Ta[j]) for j, t in enumerate(run.t)]).T
+    first, growth = control_run.first_mode(act)
+    station_eq = station_qs + act.static_shift("station") * b
+    return control_run.add_actuator(ds, act, optimal, first, growth, b, bdot, cmd, raw, F, Ta, run.extra_work[0],
+                                    station_eq)
 
 
 def _fine(p, moves, masses) -> climbers.TransitSystem:

@@ -146,9 +146,9 @@ def validate_control(cfg: DictConfig) -> None:
     actuator = Actuator(c.actuator)
     if actuator is Actuator.none:
         return
-    if Motion(cfg.climber.motion) is Motion.transit:
-        raise ValueError(f"control.actuator: a controlled {actuator.value} with climber.motion=transit is not "
-                         "implemented yet")
+    if Motion(cfg.climber.motion) is Motion.transit and c.delay_s != 0.0:
+        raise ValueError("control.delay_s: a sensor delay with climber.motion=transit is not implemented yet; "
+                         f"must be 0 (got {c.delay_s:g})")
     if Method(cfg.model.method) is not Method.assumed_modes:
         raise ValueError(f"model.method: the {actuator.value} actuator needs assumed_modes (a dense model)")
     if c.gain is not None:
