@@ -69,10 +69,12 @@ TABLE_FILES = expand("data/tables/{preset}/{table}.{ext}", preset=PRESETS, table
 
 
 def overrides_for(wildcards):
-    """The Hydra overrides of one (preset, case): the global ones, then the study's."""
+    """The Hydra overrides of one (preset, case): the global ones, then the study's, then the study's for the
+    case (``case_overrides``)."""
     study = (TRANSIT["overrides"] if wildcards.case in TRANSIT_CASES else
              CONTROL["overrides"] if wildcards.case in CONTROL_CASES else [])
-    return OVERRIDES + list(study)
+    own = CONTROL.get("case_overrides", {}).get(wildcards.case, []) if wildcards.case in CONTROL_CASES else []
+    return OVERRIDES + list(study) + list(own)
 
 
 def metrics_of(runs):

@@ -26,8 +26,8 @@ studies:
   control:
     preset: consistent
     cases: [control_offset, control_counterweight, control_transit]
-    # the transit case on a short trip (the keys do nothing for the other cases, whose climber does not move)
-    overrides: [climber.end_km=3000, sim.after_arrival_h=1]
+    case_overrides:  # the transit case on a short trip
+      control_transit: [climber.end_km=3000, sim.after_arrival_h=1]
 analysis:
   convergence:
     fem_modes_elements: [100, 200]

@@ -126,11 +126,11 @@ def test_compiled_and_python_paths_agree(decay):
 @pytest.mark.parametrize("change, key", [
     (["control.actuator=counterweight", "control.delay_s=-1"], "control.delay_s"),
     (["control.actuator=anchor", "control.delay_s=4000"], "control.delay_s"),
-    (["control.actuator=counterweight", "case=transit_speed"], "control.actuator"),
+    (["control.actuator=counterweight", "case=transit_speed", "control.delay_s=5"], "control.delay_s"),
     (["control.actuator=anchor", "control.gain=0"], "control.gain"),
     (["control.actuator=anchor", "control.max_rate_m_s=0"], "control.max_rate_m_s"),
     (["control.actuator=anchor", "model.method=fem"], "model.method"),
-    (["control.actuator=anchor", "case=transit_speed"], "control.actuator"),
+    (["control.actuator=anchor", "control.max_stroke_km=0"], "control.max_stroke_km"),
 ])
 def test_bad_control_input_names_the_key(change, key):
     with pytest.raises(ValueError, match=key.replace(".", r"\.")):

@@ -93,6 +93,7 @@ def test_collect_on_empty_folder_fails_clearly(tmp_path):
 
 
 def test_collect_skips_its_own_catalog_and_foreign_files_and_names_unreadable_ones(tmp_path):
+    (tmp_path / "a").mkdir()  # sepipe-run does not create a missing output folder
     res = run(["output=a/run.nc", f"hydra.run.dir={tmp_path / 'hydra'}", *SHORT], tmp_path)
     assert res.returncode == 0, res.stderr
     xr.Dataset({"x": ("t", [1.0, 2.0])}).to_netcdf(tmp_path / "a" / "foreign.nc", engine="netcdf4")

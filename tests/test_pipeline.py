@@ -131,8 +131,8 @@ def test_tables_and_figures_exist_with_expected_rows(dag):
     for name in ("area_tension", "counterweight_mass"):
         assert (work / "figures" / "design" / f"{name}.pdf").exists()
     catalog = pd.read_csv(work / "data" / "catalog.csv")
-    # presets x runs of the tiny sweeps, then the studies' runs: transit (1 + 1 + 1 + 2 + 2), control (2 + 2)
-    assert len(catalog) == 2 * (1 + 3 + 4 + 3 + 1 + 3 + 3 + 2) + 7 + 4
+    # presets x runs of the tiny sweeps, then the studies' runs: transit (1 + 1 + 1 + 2 + 2), control (3 + 2 + 2)
+    assert len(catalog) == 2 * (1 + 3 + 4 + 3 + 1 + 3 + 3 + 2) + 7 + 7
     for name in ("transit_timeline", "transit_amplitude", "transit_stress", "control_damping",
                  "control_controlled"):
         assert (work / "figures" / "studies" / f"{name}.png").stat().st_size > 1000, name

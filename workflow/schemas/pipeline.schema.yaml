@@ -99,7 +99,7 @@ properties:
             items: {type: string}
             default: []
       control:
-        description: oscillation control at the anchor (issue 11, Edwards' claim)
+        description: oscillation control at the anchor and the counterweight (issue 11, Edwards' claim)
         type: object
         additionalProperties: false
         default: {}
@@ -114,10 +114,17 @@ properties:
             items: {type: string, pattern: "^[A-Za-z0-9_]+$"}
             uniqueItems: true
             minItems: 1
-            default: [control_offset, control_counterweight]
+            default: [control_offset, control_counterweight, control_transit]
           overrides:
             description: Hydra overrides appended to the study's simulations (after the global ones)
             type: array
             items: {type: string}
             default: []
+          case_overrides:
+            description: per case, Hydra overrides appended after the study's (e.g. a shorter trip for one case)
+            type: object
+            additionalProperties:
+              type: array
+              items: {type: string}
+            default: {}
 required: [presets, cases]

@@ -1,42 +1,88 @@
 """Command line ``sepipe-run`` (a Hydra app); ``sepipe-collect`` is :func:`sepipe.analysis.catalog.main`.
 
-``sepipe-run`` composes and validates every requested run (all combinations of a ``-m`` sweep) before Hydra
-starts, so a bad value exits with status 2, one line naming the key, and no output file.
+``sepipe-run`` composes and validates every requested run (all combinations of a ``-m`` sweep) and the
+``output`` path before Hydra starts, so a bad value exits with status 2, one line naming the key, and no file.
+With ``output=`` given, Hydra's run folder is the working directory and it writes nothing there (no
+``outputs/<date>/``), unless ``hydra.run.dir`` is given too.
+
+Interrupts: the runs are computed in a forked worker process; this process only waits for it. SIGINT
+(Ctrl-C), SIGTERM or SIGHUP kill the worker at once, whatever it is doing (a compiled integration that does not
+return to Python for seconds, or a NetCDF write inside xarray, which can hang on a lock when interrupted),
+remove the temporaries it announced (:func:`sepipe.pipeline.files.watch_temporaries`), print one line and exit
+with 128 + the signal number (130 for SIGINT). Heavy modules are imported only once the handlers are in place.
 """
 from __future__ import annotations
 
 import itertools
+import os
+import signal
 import sys
+import traceback
 from pathlib import Path
+from typing import Callable
 
-import hydra
-from hydra._internal.utils import get_args_parser
-from hydra.core.hydra_config import HydraConfig
-from hydra.core.override_parser.overrides_parser import OverridesParser
-from hydra.errors import HydraException
-from omegaconf import DictConfig
-from omegaconf.errors import OmegaConfBaseException
+from . import files
 
-from .compose import compose, conf_dir
-from .runner import run_one
-from .validation import validate
+SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+INFO_FLAGS = ("help", "hydra_help", "shell_completion")  # Hydra prints something and runs nothing
+
+
+def _say(text: str) -> None:
+    """One line on stderr, unbuffered (safe inside a signal handler, even one that interrupted a print)."""
+    try:
+        os.write(2, (text.rstrip("\n") + "\n").encode(errors="replace"))
+    except OSError:
+        pass
+
+
+def _remove(paths) -> None:
+    for p in paths:
+        try:
+            os.unlink(p)
+        except OSError:
+            pass
+
+
+def _interrupted(signum: int) -> str:
+    return f"sepipe-run: interrupted ({signal.Signals(signum).name}); no partial output file is left"
+
+
+def _on_signal(signum, frame) -> None:
+    """Handler in this process (before the worker starts, or for runs done in-process): clean up and exit now."""
+    _remove(files.active_temporaries())
+    _say(_interrupted(signum))
+    os._exit(128 + signum)
+
+
+def _install_handlers() -> dict:
+    """Our handler for SIGINT / SIGTERM / SIGHUP, except where the signal is ignored (``nohup``, a background
+    job): returns the signals handled."""
+    handled = {}
+    for sig in SIGNALS:
+        if signal.getsignal(sig) is not signal.SIG_IGN:
+            handled[sig] = signal.signal(sig, _on_signal)
+    return handled
 
 
 def one_line(exc: BaseException) -> str:
     """A one-line message naming the offending key, from Hydra, OmegaConf or our own ValueError."""
-    e = exc
-    while e is not None:
-        key = getattr(e, "full_key", None)
-        if key:
-            msg = str(getattr(e, "msg", "") or e).strip().splitlines()[0]
-            return f"{key}: {msg}"
-        e = e.__cause__ or e.__context__
-    text = str(exc).strip().splitlines()
-    return text[0] if text else type(exc).__name__
+    from .compose import explain
+
+    return explain(exc)
+
+
+def bad_input() -> tuple[type[BaseException], ...]:
+    """The exceptions that mean a bad value (exit 2, one line)."""
+    from hydra.errors import HydraException
+    from omegaconf.errors import OmegaConfBaseException
+
+    return (ValueError, HydraException, OmegaConfBaseException)
 
 
 def expand(overrides: list[str]) -> list[list[str]]:
     """Every combination of a sweep (``key=a,b`` or ``range()``), ``hydra.*`` overrides dropped."""
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
     parsed = OverridesParser.create().parse_overrides(
         [o for o in overrides if not o.lstrip("+~").startswith("hydra")])
     choices = []
@@ -48,43 +94,235 @@ def expand(overrides: list[str]) -> list[list[str]]:
     return [list(c) for c in itertools.product(*choices)]
 
 
-BAD_INPUT = (ValueError, HydraException, OmegaConfBaseException)
+def check_output(value, probe: bool = True) -> None:
+    """``output``: null, or a file name ending in .nc in an existing folder this process can write in.
+
+    The folder is not created (a typo must not make folders, at ``/`` when run as root). ``probe``: create and
+    remove the temporary once, which also catches what permissions do not show (a read-only file system, root).
+    Raises ValueError naming ``output``.
+    """
+    if value is None:
+        return
+    text = str(value)
+    if not text.strip():
+        raise ValueError("output: empty; give a file name ending in .nc, or output=null for the default "
+                         "(run.nc in Hydra's run folder)")
+    path = Path(text)
+    if path.is_dir():
+        raise ValueError(f"output: {text!r} is a folder; give a file name ending in .nc, "
+                         f"e.g. output={path / 'run.nc'}")
+    if path.suffix.lower() != ".nc":
+        raise ValueError(f"output: must be a file name ending in .nc (a NetCDF file), got {text!r}")
+    folder = path.parent
+    if not folder.exists():
+        raise ValueError(f"output: the folder {str(folder)!r} does not exist; create it first (got {text!r})")
+    if not folder.is_dir():
+        raise ValueError(f"output: {str(folder)!r} is not a folder (got {text!r})")
+    if path.exists() and not path.is_file():
+        raise ValueError(f"output: {text!r} exists and is not a regular file")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise ValueError(f"output: cannot write in the folder {str(folder)!r} (permission denied)")
+    if probe:
+        tmp = files.temporary_path(path)
+        try:
+            os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
+        except OSError as exc:
+            raise ValueError(f"output: cannot write in the folder {str(folder)!r} "
+                             f"({exc.strerror or exc})") from None
+        _remove([tmp])
 
 
-def prevalidate(argv: list[str]) -> None:
-    """Compose and validate every run before any computation; raises on the first bad one.
+def prevalidate(argv: list[str], probe: bool = True) -> list[str]:
+    """Compose and validate every run, and check ``output``, before any computation; raises on the first bad one.
 
     The command line is parsed by Hydra's own argument parser, so ``-cn``/``--config-name`` and the other
-    flags are understood as Hydra understands them.
+    flags are understood as Hydra understands them. Returns the Hydra overrides to append: with ``output=``
+    given for a single run and no ``hydra.run.dir``, Hydra's run folder is ``.`` and it saves nothing there.
     """
+    from hydra._internal.utils import get_args_parser
+
+    from .compose import compose
+
     args = get_args_parser().parse_args(argv)
     combos = expand(list(args.overrides))
+    outputs = []
     for combo in combos:
         cfg = compose(combo, config_name=args.config_name or "config")
         if len(combos) > 1 and cfg.output is not None:
             raise ValueError("output: must be null in a sweep (each job writes run.nc in its own directory)")
+        check_output(cfg.output, probe=probe)
+        outputs.append(cfg.output)
+    user_run_dir = any(o.lstrip("+").startswith(("hydra.run.dir=", "hydra.output_subdir=", "hydra/job_logging="))
+                       for o in args.overrides)
+    if args.multirun or user_run_dir or len(outputs) != 1 or outputs[0] is None:
+        return []
+    return ["hydra.run.dir=.", "hydra.output_subdir=null", "hydra/job_logging=stdout"]
 
 
-@hydra.main(config_path=str(conf_dir()), config_name="config", version_base="1.3")
-def _task(cfg: DictConfig) -> None:
+def _task(cfg) -> None:
+    """The Hydra task: validate, simulate, write (one line and exit 2 on a bad value or an unwritable output)."""
+    from hydra.core.hydra_config import HydraConfig
+
+    from .api import simulate
+    from .validation import validate
+
     try:
         validate(cfg)
-        out = cfg.output or Path(HydraConfig.get().runtime.output_dir) / "run.nc"
-        path = run_one(cfg, out)
-    except BAD_INPUT as exc:  # found only once the model is built (an unstable equilibrium): same one line
-        print(f"sepipe-run: error: {one_line(exc)}", file=sys.stderr)
+        check_output(cfg.output, probe=False)
+        out = Path(cfg.output) if cfg.output else Path(HydraConfig.get().runtime.output_dir) / "run.nc"
+        ds = simulate(cfg)
+    except bad_input() as exc:  # found only once the model is built (an unstable equilibrium): same one line
+        _say(f"sepipe-run: error: {one_line(exc)}")
+        sys.exit(2)
+    try:
+        path = files.write_netcdf(ds, out)
+    except OSError as exc:  # the disk filled up, the folder went away: no file is left either way
+        _say(f"sepipe-run: error: output: cannot write {str(out)!r} ({exc.strerror or exc})")
         sys.exit(2)
     print(path)
 
 
+def _hydra_app() -> Callable[[], None]:
+    import hydra
+
+    from .compose import conf_dir
+
+    return hydra.main(config_path=str(conf_dir()), config_name="config", version_base="1.3")(_task)
+
+
+def _exit_code(job: Callable[[], None]) -> int:
+    """Run ``job`` and return its exit status (SystemExit's code; 1 and a traceback on an exception)."""
+    try:
+        job()
+        code = 0
+    except SystemExit as exc:
+        if exc.code is None or isinstance(exc.code, int):
+            code = exc.code or 0
+        else:
+            _say(str(exc.code))
+            code = 1
+    except BaseException:  # noqa: BLE001 - the worker reports everything, as Python would
+        traceback.print_exc()
+        code = 1
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):
+            pass
+    return code
+
+
+def _die_with_parent(parent: int) -> None:
+    """Linux: the worker gets SIGKILL if this process dies (killed with SIGKILL itself); elsewhere nothing."""
+    try:
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        return
+    if os.getppid() != parent:  # died before prctl took effect
+        os._exit(128 + signal.SIGKILL)
+
+
+def supervise(job: Callable[[], None], handled) -> int:
+    """Run ``job`` in a forked worker and wait; on SIGINT / SIGTERM / SIGHUP kill it with SIGKILL (it may be in
+    compiled code that never returns to Python, or in a lock), remove the temporaries it announced, say so in
+    one line and return 128 + the signal number. Otherwise return the worker's exit status.
+
+    Signals stay blocked in this process and are taken synchronously (``sigtimedwait``), between reads of the
+    worker's announcements (``+path`` / ``-path``, NUL-separated, on a pipe), so none is lost."""
+    sigs = set(handled)
+    parent = os.getpid()
+    r, w = os.pipe()
+    signal.pthread_sigmask(signal.SIG_BLOCK, sigs)
+    for stream in (sys.stdout, sys.stderr):
+        stream.flush()
+    pid = os.fork()
+    if pid == 0:  # the worker: the parent takes the interrupts
+        os.close(r)
+        for sig in sigs:
+            signal.signal(sig, signal.SIG_IGN if sig == signal.SIGINT else signal.SIG_DFL)
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, sigs)
+        _die_with_parent(parent)
+
+        def announce(op: str, tmp: Path) -> None:
+            os.write(w, op.encode() + os.fsencode(os.path.abspath(tmp)) + b"\0")
+
+        files.watch_temporaries(announce)
+        os._exit(_exit_code(job))
+    os.close(w)
+    os.set_blocking(r, False)
+    temporaries: set[bytes] = set()
+    buf = b""
+
+    def read() -> bool:
+        """Take the worker's announcements; False once it is gone (end of the pipe)."""
+        nonlocal buf
+        alive = True
+        while True:
+            try:
+                chunk = os.read(r, 65536)
+            except BlockingIOError:
+                break
+            if not chunk:
+                alive = False
+                break
+            buf += chunk
+        *records, buf = buf.split(b"\0")
+        for rec in records:
+            (temporaries.add if rec[:1] == b"+" else temporaries.discard)(rec[1:])
+        return alive
+
+    try:
+        while True:
+            got = signal.sigtimedwait(sigs, 0.05)
+            if got is not None:
+                try:
+                    os.kill(pid, signal.SIGKILL)
+                except ProcessLookupError:
+                    pass
+                os.waitpid(pid, 0)
+                read()
+                _remove(temporaries)
+                _say(_interrupted(got.si_signo))
+                return 128 + got.si_signo
+            if not read():
+                break
+        status = os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1])
+    finally:
+        os.close(r)
+    if temporaries:  # the worker died without cleaning up (killed by a signal, out of memory)
+        _remove(temporaries)
+    if status < 0:
+        _say(f"sepipe-run: the run was killed by {signal.Signals(-status).name}; no partial output file is left")
+        return 128 - status
+    return status
+
+
 def run() -> None:
     """``sepipe-run [overrides]``: one run, or a sweep with ``-m``."""
+    handled = _install_handlers()
+    from hydra._internal.utils import get_args_parser
+
     argv = sys.argv[1:]
-    if not any(a in ("-h", "--help", "--hydra-help", "--cfg", "-c", "--info", "-i") or a.startswith("--cfg")
-               for a in argv):
-        try:
-            prevalidate(argv)
-        except BAD_INPUT as exc:  # one clear line, exit 2, nothing written
-            print(f"sepipe-run: error: {one_line(exc)}", file=sys.stderr)
-            sys.exit(2)
-    _task()
+    args = get_args_parser().parse_args(argv)  # exits itself on --version or an unknown flag
+    if any(getattr(args, flag) for flag in INFO_FLAGS):
+        _hydra_app()()
+        return
+    prints_only = bool(args.cfg) or args.info is not None  # --cfg job / --info: validated, nothing computed
+    try:
+        extra = prevalidate(argv, probe=not prints_only)
+    except bad_input() as exc:  # one clear line, exit 2, nothing written
+        _say(f"sepipe-run: error: {one_line(exc)}")
+        sys.exit(2)
+    if prints_only:
+        _hydra_app()()
+        return
+    sys.argv = [sys.argv[0], *argv, *extra]
+    app = _hydra_app()
+    if not (hasattr(os, "fork") and handled):
+        sys.exit(_exit_code(app))
+    code = supervise(app, handled)
+    for stream in (sys.stdout, sys.stderr):
+        stream.flush()
+    os._exit(code)  # the worker did the work; tearing down this interpreter's imports would cost ~0.5 s

@@ -7,7 +7,9 @@ from pathlib import Path
 
 from hydra import compose as _hydra_compose
 from hydra import initialize_config_dir
+from hydra.errors import ConfigCompositionException, HydraException, MissingConfigException, OverrideParseException
 from omegaconf import DictConfig, OmegaConf
+from omegaconf.errors import ConfigAttributeError, ConfigKeyError, OmegaConfBaseException
 
 from . import schema  # noqa: F401  (registers the schema in Hydra's ConfigStore)
 from .validation import validate
@@ -23,16 +25,75 @@ def conf_dir() -> Path:
     return path
 
 
+class ConfigError(ConfigCompositionException, ValueError):
+    """A bad override, in one line naming the key (the error of Hydra or OmegaConf is its ``__cause__``).
+
+    Both a ``ValueError`` (like the range checks) and Hydra's ``ConfigCompositionException``."""
+
+
+def _first_line(exc: BaseException) -> str:
+    text = str(getattr(exc, "msg", None) or exc).strip().splitlines()
+    return text[0].strip() if text else ""
+
+
+def explain(exc: BaseException) -> str:
+    """One line saying why Hydra or OmegaConf refused an override, naming the key.
+
+    Hydra wraps the reason (``Error merging override ...``, ``Could not override ...``) around OmegaConf's error,
+    which names the key: the chain is unwrapped to the first error that has one.
+    """
+    e = exc
+    seen = set()
+    while e is not None and id(e) not in seen:
+        seen.add(id(e))
+        key = getattr(e, "full_key", None)
+        if isinstance(e, ConfigError):
+            return _first_line(e)
+        if key and isinstance(e, (ConfigAttributeError, ConfigKeyError)):
+            parent = getattr(e, "parent_node", None)
+            keys = [str(k) for k in (parent.keys() if hasattr(parent, "keys") else []) if k != "hydra"]
+            where = key.rsplit(".", 1)[0] if "." in key else "the config"
+            listed = ", ".join(keys[:12]) + (", ..." if len(keys) > 12 else "")
+            return f"{key}: no such key" + (f"; {where} has {listed}" if keys else "")
+        if key:
+            return f"{key}: {_first_line(e)}"
+        if isinstance(e, MissingConfigException) and getattr(e, "missing_cfg_file", None):
+            group, _, name = str(e.missing_cfg_file).rpartition("/")
+            options = getattr(e, "options", None)
+            if group and options:
+                return f"{group}: no option {name!r}; one of {', '.join(map(str, options))}"
+            return _first_line(e)
+        if isinstance(e, OverrideParseException):
+            inner = e.__cause__ or e.__context__
+            why = _first_line(inner) if inner is not None else ""
+            return f"{_first_line(e)}{f' ({why})' if why else ''}; an override is key=value, e.g. station.mass_t=50"
+        e = e.__cause__ or e.__context__
+    return _first_line(exc) or type(exc).__name__
+
+
 def compose(overrides: list[str] | None = None, config_name: str = "config") -> DictConfig:
     """Compose ``conf/config.yaml`` with Hydra overrides, e.g. ``["constants=thesis", "station.mass_t=50"]``.
 
     :func:`~sepipe.pipeline.validation.validate` writes the derived settings (``climber.start_at`` / ``end_at``,
-    ``sim.after_arrival_h``) into the config first. Raises ValueError (naming the key) on out-of-range values;
-    Hydra raises on unknown keys and types.
+    ``sim.after_arrival_h``) into the config first. Raises ValueError (naming the key) on out-of-range values,
+    :class:`ConfigError` (a ValueError, one line naming the key) on unknown keys, types and options, and
+    TypeError if ``overrides`` is not a list of strings.
     """
-    with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
-        cfg = _hydra_compose(config_name=config_name, overrides=list(overrides or []))
-    validate(cfg)
+    if isinstance(overrides, (str, bytes)):
+        raise TypeError(f"compose: pass a list of overrides, e.g. compose([{overrides!r}]), not a string")
+    overrides = list(overrides or [])
+    bad = [o for o in overrides if not isinstance(o, str)]
+    if bad:
+        raise TypeError(f"compose: every override is a string key=value, e.g. 'station.mass_t=50' (got {bad[0]!r})")
+    try:
+        with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
+            cfg = _hydra_compose(config_name=config_name, overrides=overrides)
+    except (HydraException, OmegaConfBaseException) as exc:
+        raise ConfigError(explain(exc)) from exc
+    try:
+        validate(cfg)
+    except OmegaConfBaseException as exc:  # e.g. a section deleted with ~station
+        raise ConfigError(explain(exc)) from exc
     return cfg
 
 
