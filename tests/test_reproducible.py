@@ -41,7 +41,7 @@ def test_fem_run_started_in_the_first_mode_is_bit_identical_across_processes(tmp
     for path in paths:
         subprocess.run([sys.executable, "-c", code, str(path), *FEM_RUN], check=True, capture_output=True)
     q0, q1 = (np.load(p) for p in paths)
-    assert q0.shape[0] == 5 and np.abs(q0).max() > 0  # 2 h every 20 min: a real trajectory
+    assert q0.shape[0] == 7 and np.abs(q0).max() > 0  # 2 h every 20 min: a real trajectory
     assert np.array_equal(q0, q1)
 
 

@@ -11,7 +11,8 @@ import numpy as np
 import yaml
 
 COLUMNS = ("control_actuator", "control_gain", "control_delay_s", "closed_loop_damping",
-           "closed_loop_max_growth_per_s", "amplitude_24h_km", "amplitude_72h_km", "time_below_1km_h",
+           "closed_loop_max_growth_per_s", "amplitude_24h_km", "amplitude_72h_km", "amplitude_end_km",
+           "time_below_1km_h",
            "peak_stroke_km", "peak_rate_m_s", "peak_power_kW", "actuator_work_GJ", "anchor_work_GJ",
            "rate_limited_fraction", "stroke_limited_fraction", "stroke_exceeded", "rate_exceeded",
            "control_gain_optimal", "max_stroke_km", "max_rate_m_s", "centering_h")
@@ -27,8 +28,8 @@ def station_oscillation(ds) -> np.ndarray:
 
 
 def control_metrics(ds) -> dict:
-    """Amplitude at 24 h and 72 h (largest |oscillation| over the first-mode period before), the time after which
-    it stays below 1 km (NaN: not within the run), and the actuator's peak stroke, rate, power and its work."""
+    """Amplitude at 24 h and 72 h and at the end of the run (largest |oscillation| over the first-mode period
+    before), the time after which it stays below 1 km (NaN: not within the run), and the actuator's peak stroke, rate, power and its work."""
     t = ds["time"].values
     osc = np.abs(station_oscillation(ds))
     period_h = float(ds["period"].values[0])
@@ -36,6 +37,7 @@ def control_metrics(ds) -> dict:
     for h in WINDOWS_H:
         sel = (t > h - period_h) & (t <= h + 1e-9)
         out[f"amplitude_{h:.0f}h_km"] = float(osc[sel].max()) if t[-1] >= h - 1e-9 and sel.any() else np.nan
+    out["amplitude_end_km"] = float(osc[t > t[-1] - period_h].max())  # over the run's last first-mode period
     above = np.nonzero(osc >= SETTLED_KM)[0]
     out["time_below_1km_h"] = (0.0 if above.size == 0 else float(t[above[-1] + 1]) if above[-1] + 1 < t.size
                                else np.nan)

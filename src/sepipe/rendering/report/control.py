@@ -2,7 +2,8 @@
 ``report/STUDIES.md``: the entry point :func:`control_markdown`, which assembles the section, and the text on
 the limits and the verdict.
 
-The section formats the run catalog of the cases control_offset and control_counterweight (thesis units, the
+The section formats the run catalog of the cases control_offset and control_counterweight (and control_transit,
+:mod:`.control_transit`; thesis units, the
 columns of :mod:`sepipe.analysis.control_metrics`, plus the runs' own settings :data:`RUN_SETTINGS` where the
 caller read them from the files, :func:`sepipe.rendering.control_figures.with_run_settings`), the closed-loop
 locus of each actuator against its gain, the per-actuator optimal gains and the sensor-delay table of
@@ -34,6 +35,7 @@ from .control_runs import (ACTUATORS, CASES, GAIN_TOLERANCE, HEAD, METRICS, RECO
                            SAME, SETTINGS, T, TWIN_KEYS, _close, _counterweight, _energy, _exceeded, _num, _offset,
                            _order, _records, _rows, _settled, best_rows, default_settings, nominal,
                            reference_settings)
+from .control_transit import transit_section
 from .prose import fill, join
 
 __all__ = ["ACTUATORS", "CASES", "RUN_SETTINGS", "best_rows", "control_markdown", "default_settings", "nominal",
@@ -279,5 +281,6 @@ def control_markdown(cat: pd.DataFrame, locus: pd.DataFrame | None, best, figure
     parts += [fill(T, "counterweight.heading"), _counterweight(runs, recs),
               fill(T, "delay.heading"), _delay(delay, recs),
               fill(T, "limits.heading"), _limits_section(recs),
-              _energy(runs, recs), fill(T, "verdict.heading"), *_verdict(recs, bests, delay)]
+              _energy(runs, recs), *transit_section(cat), fill(T, "verdict.heading"),
+              *_verdict(recs, bests, delay)]
     return "\n\n".join(parts)
