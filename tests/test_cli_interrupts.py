@@ -93,7 +93,7 @@ def assert_clean_end(proc, err, elapsed, code, tmp_path, worker=None):
 
 @pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
 def test_interrupt_during_the_compiled_integration(tmp_path, sig, code):
-    proc, out = start(tmp_path, LONG_INTEGRATION)
+    proc, _ = start(tmp_path, LONG_INTEGRATION)
     worker = wait_for(lambda: next((c for c in children(proc.pid) if in_cyrk(c)), None), proc)
     time.sleep(1.0)  # past the kernel's cache load: inside pysolve_ivp, which holds the GIL
     assert proc.poll() is None and not list(tmp_path.glob(".*.tmp"))  # still integrating, nothing written yet
@@ -155,11 +155,10 @@ def test_a_temporary_is_announced_while_it_may_exist(tmp_path):
 
 def test_sigint_waits_for_the_block_then_interrupts():
     done = []
-    with pytest.raises(KeyboardInterrupt):
-        with sigint_deferred():
-            os.kill(os.getpid(), signal.SIGINT)
-            time.sleep(0.05)  # the handler has run: it only took note
-            done.append(True)
+    with pytest.raises(KeyboardInterrupt), sigint_deferred():
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(0.05)  # the handler has run: it only took note
+        done.append(True)
     assert done == [True]
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
 

@@ -22,7 +22,7 @@ SHORT = ["sim.duration_h=1", "sim.output_step_min=10", "model.n_modes=2"]
 
 
 def run(args, cwd):
-    return subprocess.run([EXE, *args], cwd=cwd, capture_output=True, text=True, timeout=300)
+    return subprocess.run([EXE, *args], check=False, cwd=cwd, capture_output=True, text=True, timeout=300)
 
 
 def one_error_line(res) -> str:

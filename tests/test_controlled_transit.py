@@ -103,3 +103,28 @@ def test_pipeline_run_and_keys():
     with pytest.raises(ValueError, match=r"control\.delay_s"):
         sepipe.compose(["constants=consistent", "case=control_transit", "control.actuator=anchor",
                         "control.delay_s=5"])
+
+
+def test_agrees_with_an_independent_finite_element_solver():
+    """tests/independent/controlled_transit_hermite.py (cubic-Hermite FEM, 40 + 40 elements, the ground node a
+    free dof with the same law; written without access to this code): a 2 t climber 0 -> 3000 km at 500 km/h,
+    anchor at g = 0.1779, 6 h. Its own mesh study bounds it to about 3 m in b and the station. Measured with
+    legendre_log N = 12: 5.9 m in b (peak 3883 m) and 2.1 m at the station (peak 11973 m)."""
+    import json
+    from pathlib import Path
+
+    ref = json.loads((Path(__file__).parent / "independent" / "controlled_transit_hermite.json").read_text())
+    ref = ref["results"]["samples"]
+    p = to_params(sepipe.compose(["constants=consistent"]))
+    model = assumed_modes.build(p, 12, basis="legendre_log")
+    eq = solve_equilibrium(model)
+    act = actuator.ActuatorSystem(model, actuator.Feedback("tension", 0.17793283232106274, centering_s=DAY), eq.q)
+    sy = ControlledTransit(act, climbers.rows_for(model, "legendre_log"), [Transit(0.0, 3000e3, 500 / 3.6, 600.0)],
+                           [2000.0])
+    q0 = np.append(sy.parked_tension([0.0], eq.q)[1], 0.0)
+    run = transit_solve.simulate(sy, q0, np.zeros(model.n + 1), 6 * 3600.0, 37, rtol=1e-10, atol_m=1e-4)
+    b = run.q[-1]
+    station = model.probes["station"] @ (run.q[:-1] - eq.q[:, None]) + b
+    np.testing.assert_allclose(run.t, ref["t_s"])
+    assert np.abs(b - np.array(ref["b_m"])).max() < 10.0
+    assert np.abs(station - np.array(ref["station_m"])).max() < 6.0

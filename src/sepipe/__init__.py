@@ -10,7 +10,19 @@ Subpackages, imports flowing one way (docs/architecture.md): ``rendering`` -> ``
 ``analysis`` -> ``pipeline`` -> ``physics``.
 """
 from ._version import __version__
-from .pipeline.api import build_model, design, modes, simulate
-from .pipeline.compose import compose
 
 __all__ = ["compose", "design", "modes", "simulate", "build_model", "__version__"]
+
+
+def __getattr__(name):
+    """The public functions, imported on first use: ``import sepipe`` stays light, so that ``sepipe-run``
+    handles an interrupt from its first few milliseconds (issue 13)."""
+    if name in ("build_model", "design", "modes", "simulate"):
+        from .pipeline import api
+
+        return getattr(api, name)
+    if name == "compose":
+        from .pipeline.compose import compose
+
+        return compose
+    raise AttributeError(f"module 'sepipe' has no attribute {name!r}")

@@ -58,7 +58,8 @@ Lagrange (s_c prescribed; q generalised) gives
                          - m N [2 N'.qdot sdot + N''.q sdot^2 + (a+N'.q) sddot + g(r_c)],
   dV_rib/dq = int lambda g(r+U) N ds + int E A (eps0+U_s) N' ds
               + m_s g(r_s+U_s) e_s + m_cw g(r_L+U_L) e_L,
-solved with Sherman-Morrison on a Cholesky factor of M0.
+solved with Sherman-Morrison for the climber's rank-one term, using M0^-1
+(formed once from a Cholesky factor of M0).
 Drive (constraint) force  Lam = m (a + U_s(s_c)) (rddot_c + g(r_c)).
 Energy balance: the Jacobi energy E = T + V (climber's kinetic and potential
 energy included, V relative to U = 0) satisfies dE/dt = Lam sdot + F bdot;
@@ -79,9 +80,54 @@ acceleration phase and each time the climber crosses an FE node (where N''
 jumps).  station_m = U(L01,t) - U_free(L01) with U_free the numerically computed
 climber-free static equilibrium (b = 0), i.e. it includes b.
 
-Convergence (this machine; see the json): mesh n=20+20 vs 40+40 elements;
-differences quoted in the json ("mesh_agreement"); an extra n=10+10 run was used
-only to check the trend (see the __main__ printout / report).
+Results (fine mesh 40+40; json "values_at_hours")
+-------------------------------------------------
+k_b = 0.0672712932 N/m (n=40; n=80: 0.0672712943, anchor_eigen shooting:
+0.0672712943), nonlinear finite-difference check agrees to 1e-9 relative;
+Z0 = 63.4359 kg/s, C = 356.516 kg/s, kappa = 0.0713976 N/m.
+T_ref(0) = 42075.590 N (= 61605.543 N climber-free foot tension minus the
+climber's weight 19529.953 N), T_ref(3000 km) = 52223.71 N.
+   t      b (m)     station (m)    F (N)
+  1 h   1905.25     -1438.88     -44756.0
+  2 h   3326.38     -3357.27     -46866.7
+  3 h   3505.87     -6432.10     -48431.2
+  6 h    145.90    -11972.56     -52057.4
+(For scale: the static station displacement with the climber parked at
+3000 km, b = 0, is -11798 m: the ribbon is very compliant, EA(0) = 1.76e6 N.)
+
+Convergence / accuracy (this machine)
+-------------------------------------
+Meshes n = 10, 20, 40, 80 elements per segment (run(n)); max over the 37
+samples of |difference to n = 40|:
+   n     b (m)   station (m)   F (N)
+  10     35.6      25.7         28.4
+  20      3.07      3.01        18.8   (-> "mesh_agreement", "results_coarse")
+  80      2.08      1.01        11.0
+The 20-vs-40 difference is smooth in time (discretisation of the ribbon
+response); the 40-vs-80 difference is noise-like from sample to sample (high-
+frequency waves excited by the acceleration kinks at t = 0 and 600 s and the
+node crossings, which converge only slowly; e.g. b at t = 600 s differs by
+~2 m in both pairs).  Stated accuracy of the fine-mesh ("results") values:
+|db| <~ 3 m (<1e-3 of max|b| = 3883 m), |d station| <~ 3 m (2.5e-4 of
+11973 m), |dF| <~ 20 N.
+Time integration: rtol 1e-12 vs 1e-10 (n = 10) changes b by 2e-6 m and the
+station by 4e-8 m.
+Energy: max|E(t)-E(0) - W_drive - W_anchor| = 8e-3 J against max|W_drive| =
+4.0e10 J (relative 2.0e-13; 1.7e-13 on the coarse mesh); max|W_anchor| =
+1.75e8 J.
+T_ref: reaction vs direct sum of net outward forces agree to 1e-9 N;
+interpolation error (checked at interval midpoints) < 3e-7 N (n = 40).  The
+strong-form foot tension EA(0)(eps0+U_s(0)) of the FE static solution differs
+from the reaction while the climber is on the first element (the point load is
+represented only weakly; e.g. 3059 N at s_c = 500 km, n = 40) and agrees far
+from the foot (0.07 N at 3000 km, n = 40); T_ref uses the reaction, which is the
+exact discrete net outward force and the consistent static anchor load.
+Runtime (2 shared cores, BLAS single-threaded): n = 20: 45 s, n = 40: 52 s
+wall (≈100 s for `python controlled_transit_hermite.py`); n = 10: 12 s;
+n = 80: 27 min (heavily loaded machine).  The json was produced with the
+equivalent of `python controlled_transit_hermite.py 20 --extra 10,80`
+(the n = 10 and n = 80 runs were done with the same run() function separately
+and merged with build_report()).
 """
 import bisect
 import json
@@ -455,42 +501,79 @@ def run(n_elements, rtol=1e-10):
     return out
 
 
-if __name__ == '__main__':
-    ncoarse = int(sys.argv[1]) if len(sys.argv) > 1 else 20
-    nfine = 2*ncoarse
-    res = {}
-    for n in (ncoarse, nfine):
-        res[n] = run(n)
-        o = res[n]; s = o['samples']
-        print(n, 'k_b', o['k_b'], 'kb_fd', o['k_b_fd_nonlinear'], 'wall', o['wall_s'],
-              'E', o['energy'], flush=True)
-        for th in (1, 2, 3, 6):
-            k = s['t_s'].index(th*3600.0)
-            print(f'  {th} h: b={s["b_m"][k]:.6f} station={s["station_m"][k]:.4f} F={s["F_N"][k]:.3f}')
-    sf, sc_ = res[nfine]['samples'], res[ncoarse]['samples']
-    agree = dict(
-        max_abs_diff_b_m=float(np.max(np.abs(np.array(sf['b_m'])-np.array(sc_['b_m'])))),
-        max_abs_diff_station_m=float(np.max(np.abs(np.array(sf['station_m'])-np.array(sc_['station_m'])))),
-        max_abs_diff_F_N=float(np.max(np.abs(np.array(sf['F_N'])-np.array(sc_['F_N'])))),
-        max_abs_b_m=float(np.max(np.abs(sf['b_m']))),
-        max_abs_station_m=float(np.max(np.abs(sf['station_m']))),
-        k_b_diff=res[nfine]['k_b']-res[ncoarse]['k_b'])
-    print('agreement', agree)
-    doc = dict(
+def _at_hours(o, hours=(1, 2, 3, 6)):
+    s = o['samples']
+    out = {}
+    for th in hours:
+        k = s['t_s'].index(th*3600.0)
+        out[f'{th}h'] = dict(b_m=s['b_m'][k], station_m=s['station_m'][k], F_N=s['F_N'][k])
+    return out
+
+
+def _maxdiff(o1, o2):
+    s1, s2 = o1['samples'], o2['samples']
+    return {f'max_abs_diff_{k}': float(np.max(np.abs(np.array(s1[k])-np.array(s2[k]))))
+            for k in ('b_m', 'station_m', 'F_N')}
+
+
+def build_report(res, ncoarse, nfine, extra=()):
+    """Assemble the json document from run() results res[n]."""
+    sf = res[nfine]['samples']
+    agree = _maxdiff(res[nfine], res[ncoarse])
+    agree.update(max_abs_b_m=float(np.max(np.abs(sf['b_m']))),
+                 max_abs_station_m=float(np.max(np.abs(sf['station_m']))),
+                 k_b_diff=res[nfine]['k_b']-res[ncoarse]['k_b'],
+                 note=f'fine ({nfine}+{nfine}) minus coarse ({ncoarse}+{ncoarse}) over the 37 '
+                      'samples; quoted as the accuracy of the fine-mesh values')
+    conv = {}
+    for n in sorted(set(extra) | {ncoarse, nfine}):
+        o = res[n]
+        conv[str(n)] = dict(k_b=o['k_b'], values=_at_hours(o), wall_s=o['wall_s'],
+                            nfev=o['nfev'],
+                            energy_rel_mismatch=o['energy']['max_rel_mismatch_vs_drive_work'])
+        if n != nfine:
+            conv[str(n)]['vs_fine'] = _maxdiff(o, res[nfine])
+    return dict(
         description='Independent cubic-Hermite FE reference: climber transit 0->3000 km '
                     '(500 km/h, 600 s ramps) on a tapered ribbon with an actively controlled '
-                    'anchor F = -T_ref(s_c) - kappa b - C bdot; exact nonlinear gravity.',
+                    'anchor F = -T_ref(s_c) - kappa b - C bdot; exact nonlinear gravity. '
+                    'station_m = U(L01,t) (absolute, includes b) minus the climber-free static U(L01).',
         params=P, mesh=dict(fine=f'{nfine}+{nfine} cubic Hermite elements',
                             coarse=f'{ncoarse}+{ncoarse} cubic Hermite elements',
                             gauss_points_per_element=12, slope_scaling_m=ELL),
         k_b=res[nfine]['k_b'], Z0=float(Z0), C=float(C), kappa=res[nfine]['kappa'],
         k_b_anchor_eigen_expected=0.0672713,
-        T_ref_method='reaction -dV/db of nonlinear static equilibrium (b=0, climber parked at s_c) '
-                     '= net outward force on ribbon+station+counterweight+climber; tabulated every '
-                     '5 km (FE nodes added) with exact derivative, piecewise cubic Hermite interpolation',
+        T_ref_method='reaction -dV/db of the nonlinear static equilibrium (b=0, climber parked at '
+                     's_c) = net outward force on ribbon+station+counterweight+climber (same FE '
+                     'discretisation); tabulated every 5 km (FE nodes added) with its exact '
+                     'derivative, piecewise cubic Hermite interpolation',
         climber_schedule=dict(t_acc_end=t1, t_decel_start=t2, t_arrive=t3,
                               s_at_6h_m=climber(6*3600.0)[0]),
-        mesh_agreement=agree, results=res[nfine], results_coarse=res[ncoarse])
+        values_at_hours=_at_hours(res[nfine]),
+        mesh_agreement=agree, convergence_study=conv,
+        results=res[nfine], results_coarse=res[ncoarse])
+
+
+if __name__ == '__main__':
+    # usage: python controlled_transit_hermite.py [ncoarse=20] [--extra n1,n2,...]
+    args = sys.argv[1:]
+    extra = []
+    if '--extra' in args:
+        j = args.index('--extra')
+        extra = [int(x) for x in args[j+1].split(',')]
+        args = args[:j] + args[j+2:]
+    ncoarse = int(args[0]) if args else 20
+    nfine = 2*ncoarse
+    res = {}
+    for n in [ncoarse, nfine] + [x for x in extra if x not in (ncoarse, nfine)]:
+        res[n] = run(n)
+        o = res[n]
+        print(n, 'k_b', o['k_b'], 'kb_fd', o['k_b_fd_nonlinear'], 'wall', o['wall_s'],
+              'E', o['energy'], flush=True)
+        for k, v in _at_hours(o).items():
+            print(f"  {k}: b={v['b_m']:.6f} station={v['station_m']:.4f} F={v['F_N']:.3f}")
+    doc = build_report(res, ncoarse, nfine, extra)
+    print('agreement', doc['mesh_agreement'])
     path = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'controlled_transit_hermite.json')
     with open(path, 'w') as f:
         json.dump(doc, f, indent=1)

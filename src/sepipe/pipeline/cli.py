@@ -9,7 +9,8 @@ Interrupts: the runs are computed in a forked worker process; this process only 
 (Ctrl-C), SIGTERM or SIGHUP kill the worker at once, whatever it is doing (a compiled integration that does not
 return to Python for seconds, or a NetCDF write inside xarray, which can hang on a lock when interrupted),
 remove the temporaries it announced (:func:`sepipe.pipeline.files.watch_temporaries`), print one line and exit
-with 128 + the signal number (130 for SIGINT). Heavy modules are imported only once the handlers are in place.
+with 128 + the signal number (130 for SIGINT). This module imports its heavy modules only once the handlers
+are in place; what ``import sepipe`` itself loads (``sepipe/__init__.py``, about 2 s) comes before them.
 """
 from __future__ import annotations
 
@@ -18,8 +19,8 @@ import os
 import signal
 import sys
 import traceback
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable
 
 from . import files
 
@@ -123,13 +124,11 @@ def check_output(value, probe: bool = True) -> None:
     if not os.access(folder, os.W_OK | os.X_OK):
         raise ValueError(f"output: cannot write in the folder {str(folder)!r} (permission denied)")
     if probe:
-        tmp = files.temporary_path(path)
         try:
-            os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
+            files.probe_writable(path)
         except OSError as exc:
             raise ValueError(f"output: cannot write in the folder {str(folder)!r} "
                              f"({exc.strerror or exc})") from None
-        _remove([tmp])
 
 
 def prevalidate(argv: list[str], probe: bool = True) -> list[str]:

@@ -19,9 +19,10 @@ import glob
 import os
 import signal
 import threading
+from collections.abc import Callable
 from contextlib import contextmanager
 from pathlib import Path
-from typing import TYPE_CHECKING, Callable
+from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     import xarray as xr
@@ -109,6 +110,18 @@ def atomic_output(path):
         _announce("-", tmp)
 
 
+def probe_writable(path) -> None:
+    """Create and remove the temporary of ``path`` once: raises OSError if it cannot be written there (also what
+    permission bits do not show: a read-only file system, a folder root may not write in)."""
+    tmp = temporary_path(path)
+    _announce("+", tmp)
+    try:
+        os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
+    finally:
+        tmp.unlink(missing_ok=True)
+        _announce("-", tmp)
+
+
 @contextmanager
 def sigint_deferred():
     """Hold back SIGINT inside the block and raise ``KeyboardInterrupt`` right after it.
@@ -133,7 +146,6 @@ def sigint_deferred():
 def write_netcdf(ds: xr.Dataset, path) -> Path:
     """Write ``ds`` atomically (:func:`atomic_output`) with the netCDF4 engine; SIGINT waits for the write
     (:func:`sigint_deferred`), then removes the temporary."""
-    with atomic_output(path) as tmp:
-        with sigint_deferred():
-            ds.to_netcdf(tmp, engine="netcdf4")
+    with atomic_output(path) as tmp, sigint_deferred():
+        ds.to_netcdf(tmp, engine="netcdf4")
     return Path(path)
