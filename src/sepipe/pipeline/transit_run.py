@@ -60,7 +60,7 @@ def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
     work = run.work.sum(axis=0)
     ds = run_dataset(cfg, model, eq, checked_modes(cfg, model, eq.q, cfg.model.n_linear_modes), traj, energy=run.energy)
     design = p.E * p.eps0
-    q_qs = transit_stress.quasi_static(system, run.position, eq.q)
+    q_qs = transit_stress.quasi_static(system, run.position, eq.q, t=run.t)  # interpolated between events
     fine = system if model.method == "fem" and model.n >= 2 * FINE_ELEMENTS else _fine(p, moves, system.m)
     s_grid = np.linspace(0.0, p.L0, 2 * cfg.model.n_xi)
     grid = fem.nodes(p, FINE_ELEMENTS)
