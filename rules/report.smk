@@ -80,7 +80,7 @@ rule make_report:
     input:
         config=REPORT_CONFIG,
         code=REPORT_CODE,
-        runs=expand(rules.extract_metrics.output.csv, preset=PRESETS, case=REPORT_CASES),
+        runs=expand(METRICS_CSV, preset=PRESETS, case=REPORT_CASES),
         sensitivity=rules.compute_sensitivity.output.sensitivity,
         attribution=rules.compute_sensitivity.output.attribution,
         design=rules.compute_sensitivity.output.design_checks,

@@ -1,6 +1,6 @@
 # Stage 1, simulation: every sweep member of a case under a preset -> data/runs/{preset}/{case}/*.nc and
-# their list runs.csv; stage 2, metrics: periods and amplitudes per run -> data/metrics/{preset}/{case}.csv;
-# the catalog of every run -> data/catalog.csv.
+# their list runs.csv; stage 2, metrics: periods and amplitudes per run -> data/metrics/{preset}/{case}.csv
+# (three jobs, one per group of cases); the catalog of every run -> data/catalog.csv.
 
 
 rule simulate_case:
@@ -20,23 +20,62 @@ rule simulate_case:
         "../workflow/scripts/simulate_case.py"
 
 
+# the per-case metrics table (and its NetCDF), data/metrics/{preset}/{case}.csv, read by tables, report, studies
+METRICS_CSV = "data/metrics/{preset}/{case}.csv"
+# the cases of the convergence study (rule compute_convergence reads their metrics), and the other thesis cases
+CONVERGENCE_CASES = [c for c in CASES if c in ("convergence", "convergence_legendre", "convergence_fem")]
+TABLE_RUNS = [(p, c) for p in PRESETS for c in CASES if c not in CONVERGENCE_CASES]
+CONVERGENCE_RUNS = [(p, c) for p in PRESETS for c in CONVERGENCE_CASES]
+
+
+def metrics_outputs(runs):
+    """The metrics tables of (preset, case) pairs: the CSV and the NetCDF of each case, in the order of runs."""
+    return {"csv": metrics_of(runs), "nc": [f"data/metrics/{p}/{c}.nc" for p, c in runs]}
+
+
+# Metric extraction in three jobs (workflow/scripts/extract_metrics.py), not one per case: a job's interpreter
+# start-up (about 2 s: sepipe imports xarray, hydra, scipy, numba) was most of its time. The three groups follow
+# the readers, so an edited case re-extracts only its group: the thesis cases (tables, figures, report), the
+# convergence study's cases (its tables), the studies' cases (report/STUDIES.md).
 rule extract_metrics:
     input:
-        runs=rules.simulate_case.output[0],
+        runs=[f"data/runs/{p}/{c}/runs.csv" for p, c in TABLE_RUNS],
         code=METRICS_CODE,
     output:
-        csv="data/metrics/{preset}/{case}.csv",
-        nc="data/metrics/{preset}/{case}.nc",
+        **metrics_outputs(TABLE_RUNS),
     log:
-        "logs/extract_metrics/{preset}/{case}.log",
+        "logs/extract_metrics/thesis.log",
+    script:
+        "../workflow/scripts/extract_metrics.py"
+
+
+rule extract_convergence_metrics:
+    input:
+        runs=[f"data/runs/{p}/{c}/runs.csv" for p, c in CONVERGENCE_RUNS],
+        code=METRICS_CODE,
+    output:
+        **metrics_outputs(CONVERGENCE_RUNS),
+    log:
+        "logs/extract_metrics/convergence.log",
+    script:
+        "../workflow/scripts/extract_metrics.py"
+
+
+rule extract_study_metrics:
+    input:
+        runs=[f"data/runs/{p}/{c}/runs.csv" for p, c in STUDY_RUNS],
+        code=METRICS_CODE,
+    output:
+        **metrics_outputs(STUDY_RUNS),
+    log:
+        "logs/extract_metrics/studies.log",
     script:
         "../workflow/scripts/extract_metrics.py"
 
 
 rule collect_catalog:
     input:
-        expand(rules.extract_metrics.output.csv, preset=PRESETS, case=CASES),
-        metrics_of(STUDY_RUNS),
+        metrics_of(TABLE_RUNS + CONVERGENCE_RUNS + STUDY_RUNS),
     output:
         "data/catalog.csv",
         "data/catalog.nc",

@@ -3,8 +3,8 @@
 
 
 def case_metrics(case):
-    """The metrics table of one case of the rule's preset (rules.extract_metrics' output)."""
-    return rules.extract_metrics.output.csv.replace("{case}", case)
+    """The metrics table of one case of the rule's preset (rule extract_metrics' output)."""
+    return METRICS_CSV.replace("{case}", case)
 
 
 rule make_tables:

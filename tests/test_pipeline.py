@@ -194,22 +194,29 @@ def test_editing_a_case_reruns_only_its_dependents(dag):
     assert dry.returncode == 0, dry.stdout[-3000:]
     counts = job_counts(dry.stdout)
     assert counts.get("simulate_case") == len(PRESETS), counts  # climber_mass under each preset only
+    assert counts.get("extract_metrics") == 1, counts  # the thesis cases' metrics (one job for all of them)
     assert counts.get("make_tables") == len(PRESETS) and counts.get("plot_figures") == len(PRESETS)
     assert counts.get("collect_catalog") == 1
-    for rule in ("compute_convergence", "plot_convergence", "plot_design_figures"):
+    for rule in ("compute_convergence", "plot_convergence", "plot_design_figures", "extract_convergence_metrics",
+                 "extract_study_metrics", "plot_transit", "plot_control"):
         assert rule not in counts, counts
     assert "case=climber_mass" in dry.stdout and "case=station_mass" not in dry.stdout
     assert "Nothing to be done" in snakemake(work, "-n").stdout  # restored: up to date again
 
 
 def test_editing_the_metrics_reextracts_without_resimulating(dag):
-    """sepipe/analysis/metrics.py is an input of extract_metrics only: an edit re-extracts every case's periods and
-    amplitudes and rebuilds what reads them, but reruns no simulation."""
+    """sepipe/analysis/metrics.py is an input of the metric extractions only: an edit re-extracts every case's
+    periods and amplitudes (three jobs: thesis cases, convergence cases, studies' cases) and rebuilds what reads
+    them, but reruns no simulation."""
     dry = dry_run_after_editing(dag[0], "src/sepipe/analysis/metrics.py")
     assert dry.returncode == 0, dry.stdout[-3000:]
     counts = job_counts(dry.stdout)
-    assert counts.get("extract_metrics") == N_SIMULATIONS, counts
+    for rule in ("extract_metrics", "extract_convergence_metrics", "extract_study_metrics"):
+        assert counts.get(rule) == 1, counts
     assert "simulate_case" not in counts, counts
+    metrics = {line.split("data/metrics/", 1)[1].strip(",") for line in dry.stdout.split()
+               if line.startswith("data/metrics/") and line.strip(",").endswith(".csv")}
+    assert len(metrics) == N_SIMULATIONS, sorted(metrics)  # every case's table, each from one of the three
 
 
 def test_slurm_profile_dry_run(dag):
