@@ -12,6 +12,7 @@ rule plot_figures:
         expand("figures/{{preset}}/fig_{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
     log:
         "logs/plot_figures/{preset}.log",
+    priority: 10  # about its job-seconds (rules/simulate.smk: SIMULATE_PRIORITY)
     params:
         figures=FIGURES,
         outdir="figures/{preset}",
@@ -44,6 +45,7 @@ rule plot_design_figures:
         counterweight_pdf="figures/design/counterweight_mass.pdf",
     log:
         "logs/plot_design_figures.log",
+    priority: 5  # about its job-seconds (rules/simulate.smk: SIMULATE_PRIORITY)
     params:
         presets=DESIGN_PRESETS,
     script:

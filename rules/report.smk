@@ -25,6 +25,7 @@ rule compute_sensitivity:
         linear_periods="data/report/linear_periods.csv",
     log:
         "logs/compute_sensitivity.log",
+    priority: 17  # about its job-seconds (rules/simulate.smk: SIMULATE_PRIORITY)
     params:
         overrides=OVERRIDES,  # the pipeline's overrides (a tiny DAG test shrinks the runs with them)
     script:
@@ -39,6 +40,7 @@ rule compute_printed_variant:
         variant="data/report/printed_variant.csv",
     log:
         "logs/compute_printed_variant.log",
+    priority: 30  # about its job-seconds (rules/simulate.smk: SIMULATE_PRIORITY)
     script:
         "../workflow/scripts/compute_printed_variant.py"
 
@@ -54,6 +56,7 @@ rule compute_printed_explanations:
         scores="data/report/printed_explanation_scores.csv",
     log:
         "logs/compute_printed_explanations.log",
+    priority: 60  # about its job-seconds (rules/simulate.smk: SIMULATE_PRIORITY)
     params:
         overrides=OVERRIDES,  # the pipeline's overrides (a tiny DAG test shrinks the explanations' runs)
     script:
@@ -69,6 +72,7 @@ rule compute_climber_balance:
         png="report/figures/climber_balance.png",
     log:
         "logs/compute_climber_balance.log",
+    priority: 23  # about its job-seconds (rules/simulate.smk: SIMULATE_PRIORITY)
     params:
         overrides=OVERRIDES,
         balance=ANALYSIS["climber_balance"],  # workflow/pipeline.yaml: preset, FEM mesh, positions

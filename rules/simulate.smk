@@ -3,6 +3,16 @@
 # (three jobs, one per group of cases); the catalog of every run -> data/catalog.csv.
 
 
+# Scheduling (Snakemake starts the ready jobs of highest priority first): a job's priority is about its
+# job-seconds on the 2-core machine (docs/performance.md), so that the long ones start early and the last minute
+# of a reproduction holds only short ones; the metric extractions come first once ready, since the tables,
+# figures and reports wait for them. Cases not listed: 4 (a few one-minute runs).
+SIMULATE_PRIORITY = {"control_offset": 50, "control_counterweight": 45, "convergence_fem": 40,
+                     "transit_mass": 40, "transit_departure": 35, "transit_pair": 25, "transit_speed": 22,
+                     "convergence_legendre": 15, "transit_upper": 15, "convergence": 10, "climber_position": 8}
+METRICS_PRIORITY = 60
+
+
 rule simulate_case:
     input:
         CONF,
@@ -13,6 +23,7 @@ rule simulate_case:
         "data/runs/{preset}/{case}/runs.csv",
     log:
         "logs/simulate_case/{preset}/{case}.log",
+    priority: lambda wildcards: SIMULATE_PRIORITY.get(wildcards.case, 4)
     params:
         overrides=overrides_for,
         values=lambda wc: SWEEP_VALUES.get(wc.case),
@@ -45,6 +56,7 @@ rule extract_metrics:
         **metrics_outputs(TABLE_RUNS),
     log:
         "logs/extract_metrics/thesis.log",
+    priority: METRICS_PRIORITY
     script:
         "../workflow/scripts/extract_metrics.py"
 
@@ -57,6 +69,7 @@ rule extract_convergence_metrics:
         **metrics_outputs(CONVERGENCE_RUNS),
     log:
         "logs/extract_metrics/convergence.log",
+    priority: METRICS_PRIORITY
     script:
         "../workflow/scripts/extract_metrics.py"
 
@@ -69,6 +82,7 @@ rule extract_study_metrics:
         **metrics_outputs(STUDY_RUNS),
     log:
         "logs/extract_metrics/studies.log",
+    priority: METRICS_PRIORITY
     script:
         "../workflow/scripts/extract_metrics.py"
 
