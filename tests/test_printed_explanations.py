@@ -158,3 +158,22 @@ def test_report_wording_follows_the_data(scores):
     text = explanations_markdown(sc)
     assert "only the upper-ribbon amplitude at 50 t and the change with N single out the literal index" in text
     assert "the literal index is the closest" in text and "{" not in text
+
+
+def test_coinciding_explanations_are_run_once(monkeypatch):
+    """At N = 5 the printed index is the upper basis from k = 6: one run per published case serves both rows
+    (the same numbers, not recomputed); at N = 7 they differ and both T_1 are computed."""
+    from sepipe.forensics import explanations as ex
+
+    calls, periods = [], []
+    real_run, real_period = ex.run_case, ex.first_period_h
+    monkeypatch.setattr(ex, "run_case", lambda model, *a: calls.append(model.n) or real_run(model, *a))
+    monkeypatch.setattr(ex, "first_period_h", lambda model: periods.append(model.n) or real_period(model))
+    chosen = [e for e in default_explanations() if e.label in ("printed index j = N+1..2N", "upper basis from j = 6")]
+    table = explanation_table(chosen, n_values=(5, 7), duration_h=2.0, output_step_min=10.0)
+    cases = len(published.TABLE_4_1_PERIOD_H) + len(published.COUNTERWEIGHT_ROWS)
+    assert len(calls) == cases  # not 2 x cases
+    # T_1 inside each run, and at N = 7 two different models per Table 4.1 case
+    assert len(periods) == cases + 2 * len(published.TABLE_4_1_PERIOD_H)
+    at5 = table[table["n_modes"] == 5].pivot_table(index=["quantity", "case"], columns="explanation", values="value")
+    np.testing.assert_array_equal(at5["printed index j = N+1..2N"], at5["upper basis from j = 6"])

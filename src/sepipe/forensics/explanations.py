@@ -67,6 +67,12 @@ class Explanation:
     design_tension: bool = True
     rigid: bool = False
 
+    def signature(self, n_modes: int) -> tuple:
+        """What :meth:`model` builds from at N = ``n_modes``: equal signatures give the same model (the printed
+        index at N = 5 is the upper basis from k = 6)."""
+        k = n_modes + 1 if self.upper_first is None else self.upper_first
+        return k, self.basis, self.ea_factor, self.design_tension, self.rigid
+
     def model(self, p: Params, n_modes: int) -> Model:
         """The :class:`Model` of this explanation with N = ``n_modes`` functions per segment (SI)."""
         k = n_modes + 1 if self.upper_first is None else self.upper_first
@@ -194,25 +200,38 @@ def explanation_table(explanations: list[Explanation] | None = None, base: Param
     explanations = default_explanations() if explanations is None else explanations
     m_c0 = published.NOMINAL_COUNTERWEIGHT_T * TONNE
     other_n = [n for n in n_values if n != n_modes]
-    rows = []
+    rows, runs, periods = [], {}, {}
+
+    def run(e, p):  # one run per distinct model (explanations can coincide at one N) and parameter set
+        key = (e.signature(n_modes), p)
+        if key not in runs:
+            runs[key] = run_case(e.model(p, n_modes), duration_h, output_step_min)
+        return runs[key]
+
+    def period(e, p, n):
+        key = (e.signature(n), p, n)
+        if key not in periods:
+            periods[key] = first_period_h(e.model(p, n))
+        return periods[key]
+
     for e in explanations:
         def add(n, quantity, case, pub, value, e=e):
             rows.append((e.label, e.family, e.parameter, n, quantity, case, pub, value))
 
         for ms, Tp in published.TABLE_4_1_PERIOD_H.items():
             case, p = f"m_s = {ms:g} t", base.with_(m_s=ms * TONNE, m_c=m_c0)
-            r = run_case(e.model(p, n_modes), duration_h, output_step_min)
+            r = run(e, p)
             add(n_modes, "T_s dominant (h)", case, Tp, r["T"])
             add(n_modes, "T_1 linear (h)", case, Tp, r["T1"])
             add(n_modes, "A_s (km)", case, published.TABLE_4_2_AMPLITUDE_KM[ms], r["A"])
             if ms == published.STATION_MASS_T[0]:
                 add(n_modes, "upper-ribbon amplitude (km)", case, published.UPPER_AMPLITUDE_50T_KM, r["Aup"])
             for n in other_n:
-                add(n, "T_1 linear (h)", case, Tp, first_period_h(e.model(p, n)))
+                add(n, "T_1 linear (h)", case, Tp, period(e, p, n))
         for mc, (Tp, Ap, _) in published.COUNTERWEIGHT_ROWS.items():
             p = base.with_(m_s=200.0 * TONNE, m_c=mc * TONNE)
-            r = run_case(e.model(p, n_modes), duration_h, output_step_min)
             case = f"m_c = {mc:g} t, m_s = 200 t"
+            r = run(e, p)
             add(n_modes, "T_s dominant (h)", case, Tp, r["T"])
             add(n_modes, "A_s (km)", case, Ap, r["A"])
     return pd.DataFrame(rows, columns=COLUMNS)
