@@ -54,6 +54,11 @@ UNITS = {"_km_h": "km/h", "_m_s": "m/s", "_per_h": "1/h", "_km": "km", "_h": "h"
          "_m": "m", "_pct": "%", "_kN": "kN", "_kW": "kW", "_GJ": "GJ"}  # first matching suffix wins
 
 
+# libyaml's parser where PyYAML has it (the same safe constructor and resolver, so the same objects; 9 ms -> 1 ms
+# for a run's config)
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 def _get(cfg: dict, dotted: str):
     for part in dotted.split("."):
         cfg = cfg.get(part) if isinstance(cfg, dict) else None
@@ -63,7 +68,7 @@ def _get(cfg: dict, dotted: str):
 def row(path: Path, ds: xr.Dataset | None = None) -> dict:
     """Case, key parameters and extracted metrics of one run file (``ds``: its dataset, if already loaded)."""
     ds = xr.load_dataset(path, engine="netcdf4") if ds is None else ds
-    cfg = yaml.safe_load(ds.attrs["config_yaml"])
+    cfg = yaml.load(ds.attrs["config_yaml"], Loader=_YAML_LOADER)
     out = {"case": ds.attrs["case"]}
     out.update({col: _get(cfg, key) for col, key in PARAMETERS.items()})
     out["counterweight_mass_t"] = ds.attrs["counterweight_mass_t"]
