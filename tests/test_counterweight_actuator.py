@@ -59,3 +59,29 @@ def test_independent_solver_runs_live():
         sys.path.pop(0)
     ref = next(c for c in REFERENCE["cases"] if c["gain"] == 1)
     assert counterweight_eigen.first_mode(1.0) == pytest.approx(complex(ref["lambda_re"], ref["lambda_im"]), rel=1e-9)
+
+
+def test_log_decrement_matches_the_eigen_damping():
+    """Started in the closed-loop first mode (1 km at the station, g = 1, N = 8), the nonlinear run's station
+    oscillation decays with the eigenvalue's damping ratio: zeta = 0.1152081 from the peaks against 0.11520813."""
+    from scipy.signal import find_peaks
+
+    p = to_params(sepipe.compose(["constants=consistent"]))
+    model = assumed_modes.build(p, 8, basis="legendre_log")
+    eq = solve_equilibrium(model)
+    sy = actuator.ActuatorSystem(model, actuator.Feedback("tension", 1.0, centering_s=86400.0), eq.q,
+                                 site="counterweight")
+    lam = closed_loop.locus(sy, np.linspace(0.0, 1.0, 41), 1).eigenvalue[-1, 0]
+    w, V = np.linalg.eig(sy.state_matrix(1.0))
+    v = V[:, np.argmin(np.abs(w - lam))]
+    n1 = sy.n + 1
+    row = np.concatenate([model.probes["station"], [-sy.static_shift("station")], np.zeros(n1)])
+    x0 = np.concatenate([eq.q, [0.0], np.zeros(n1)]) + (v / (row @ v) * 1e3).real
+    t = np.linspace(0.0, 6 * 2 * np.pi / abs(lam.imag), 1201)
+    X = actuator.simulate(sy, x0, t, rtol=1e-10, atol=1e-7)[0]
+    station = model.probes["station"] @ (X[:sy.n] - eq.q[:, None]) - sy.static_shift("station") * X[sy.n]
+    peaks = station[find_peaks(station)[0]]
+    delta = np.log(peaks[:-1] / peaks[1:])
+    zeta = delta / np.sqrt(4 * np.pi**2 + delta**2)
+    assert peaks.size >= 5
+    np.testing.assert_allclose(zeta, -lam.real / abs(lam), rtol=1e-3)  # measured 0.1152081 +- 2e-8
