@@ -87,4 +87,4 @@ wildcard_constraints:
     case="|".join(sorted(set(CASES) | set(TRANSIT_CASES) | set(CONTROL_CASES))),
 
 
-localrules: all, extract_metrics, collect_catalog, make_tables
+localrules: all, extract_metrics, extract_convergence_metrics, extract_study_metrics, collect_catalog, make_tables
