@@ -30,10 +30,26 @@ BIG_WRITE = ["sim.output_step_min=0.1", "model.n_xi=1000"]  # 14401 x 1000 field
 LIMIT_S = 2.0  # measured: 0.04-0.09 s from the signal to the exit
 
 
+def _default_sigint():
+    """A run started from a terminal: SIGINT at its default, also when these tests run in the background
+    (nohup, a CI runner), where an ignored SIGINT is inherited and sepipe-run rightly leaves it ignored."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+@pytest.fixture(autouse=True)
+def _python_sigint():
+    """In-process tests need Python's own SIGINT handler, whatever the runner inherited."""
+    old = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
 def start(tmp_path, extra):
     out = tmp_path / "x.nc"
     proc = subprocess.Popen([EXE, f"output={out}", *extra], cwd=tmp_path, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, preexec_fn=_default_sigint)
     return proc, out
 
 
