@@ -85,7 +85,7 @@ class _Scipy:
 class _Cyrk:
     """One interval with CyRK's DOP853 on the compiled kernel (assumed modes: dense M, packed rows)."""
 
-    def __init__(self, system: TransitSystem):
+    def __init__(self, system: TransitSystem, family=None, extra: tuple = ()):
         import CyRK
         import numba
 
@@ -93,7 +93,7 @@ class _Cyrk:
 
         self.tk, self.system = tk, system
         model, p = system.model, system.model.params
-        basis, N, first = system.rows.family
+        basis, N, first = family or system.rows.family
         cho = sla.cho_factor(model.M)
         c = np.ascontiguousarray
         self.fixed = (c(model.r0), c(model.J), c(model.w), c(sla.cho_solve(cho, model.J.T)),
@@ -101,8 +101,9 @@ class _Cyrk:
                       c(sla.cho_solve(cho, np.eye(model.n))), c(system.m))
         ratio = (p.R + p.L01 * system.one) / p.R
         self.packed = tk.pack_rows(basis, N, first, ratio) + (
-            np.array([p.L01, p.L02, p.R, system.one, system.om2, system.mu]),)
+            np.array([p.L01, p.L02, p.R, system.one, system.om2, system.mu]),) + tuple(extra)
         self.name = f"CyRK {CyRK.__version__} DOP853 + numba {numba.__version__} RHS"
+        self.kernel = tk.rhs_inplace
 
     def _args(self, segs, ta, tb):
         prof = np.empty((self.system.m.size, 4))
@@ -114,7 +115,7 @@ class _Cyrk:
     def solve(self, segs, ta, tb, y, t_eval, rtol, atol):
         from CyRK import pysolve_ivp
 
-        res = pysolve_ivp(self.tk.rhs_inplace, (float(ta), float(tb)), np.ascontiguousarray(y), method="DOP853",
+        res = pysolve_ivp(self.kernel, (float(ta), float(tb)), np.ascontiguousarray(y), method="DOP853",
                           t_eval=t_eval, args=self._args(segs, ta, tb), rtol=rtol, atol=atol,
                           pass_dy_as_arg=True)
         ok = res.success and res.y.shape == (y.size, t_eval.size)
@@ -130,32 +131,8 @@ class _CyrkControlled(_Cyrk):
     its kernel on the augmented ribbon, rows packed from the ribbon's family; outputs from the Python path."""
 
     def __init__(self, system):
-        import CyRK
-        import numba
-
-        from . import transit_kernels as tk
-
-        self.tk, self.system = tk, system
-        model, p = system.model, system.model.params
-        basis, N, first = system.compiled_family
-        cho = sla.cho_factor(model.M)
-        c = np.ascontiguousarray
-        self.fixed = (c(model.r0), c(model.J), c(model.w), c(sla.cho_solve(cho, model.J.T)),
-                      sla.cho_solve(cho, model.g_el), c(sla.cho_solve(cho, model.K)),
-                      c(sla.cho_solve(cho, np.eye(model.n))), c(system.m))
-        ratio = (p.R + p.L01 * system.one) / p.R
-        self.packed = tk.pack_rows(basis, N, first, ratio) + (
-            np.array([p.L01, p.L02, p.R, system.one, system.om2, system.mu]),) + system.kernel_args()
-        self.name = f"CyRK {CyRK.__version__} DOP853 + numba {numba.__version__} RHS"
-
-    def solve(self, segs, ta, tb, y, t_eval, rtol, atol):
-        from CyRK import pysolve_ivp
-
-        res = pysolve_ivp(self.tk.controlled_rhs_inplace, (float(ta), float(tb)), np.ascontiguousarray(y),
-                          method="DOP853", t_eval=t_eval, args=self._args(segs, ta, tb), rtol=rtol, atol=atol,
-                          pass_dy_as_arg=True)
-        ok = res.success and res.y.shape == (y.size, t_eval.size)
-        return (res.y if ok else None), int(12 * res.steps_taken), res.message
+        super().__init__(system, system.compiled_family, system.kernel_args())
+        self.kernel = self.tk.controlled_rhs_inplace
 
     def outputs(self, segs, ta, tb, ts, Y):
         return _Scipy(self.system).outputs(segs, ta, tb, ts, Y)
