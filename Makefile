@@ -28,8 +28,20 @@ reproduce: setup
 bench: setup
 	$(PY) bench/run_bench.py
 
+# `snakemake --lint`, its full text kept in logs/lint.txt. Fails on every lint but one: "Specify a conda
+# environment or container for each rule" is waived (counted, not an error), because every rule runs in this
+# project's .venv, installed from pyproject.toml, and the machines it runs on (developers', CI's, a SLURM
+# cluster's with a shared file system) have no conda and no container runtime. Snakemake 9 has no switch to turn
+# one lint off (and its --lint json output is not wired to the command line), hence the filter on the text.
+LINT_WAIVED := Specify a conda environment or container for each rule.
 lint: setup
-	$(VENV)/bin/snakemake --lint
+	@mkdir -p logs
+	@$(VENV)/bin/snakemake --lint > logs/lint.txt 2>&1; status=$$?; \
+	if [ $$status -ne 0 ] && ! grep -q '^    \* ' logs/lint.txt; then cat logs/lint.txt; exit $$status; fi; \
+	waived=$$(grep -c '^    \* $(LINT_WAIVED)' logs/lint.txt); \
+	others=$$(grep '^    \* ' logs/lint.txt | grep -vc '^    \* $(LINT_WAIVED)'); \
+	echo "snakemake --lint: $$others lint(s) to act on, $$waived waived ('$(LINT_WAIVED)'); text in logs/lint.txt"; \
+	if [ $$others -ne 0 ]; then cat logs/lint.txt; exit 1; fi
 
 clean:
 	rm -rf data/runs data/metrics data/catalog.csv data/catalog.nc data/tables data/report data/studies figures logs .snakemake

@@ -88,3 +88,57 @@ wildcard_constraints:
 
 
 localrules: all, extract_metrics, extract_convergence_metrics, extract_study_metrics, collect_catalog, make_tables
+
+
+def metrics_outputs(runs):
+    """The metrics tables of (preset, case) pairs: the CSV and the NetCDF of each case, in the order of runs.
+    The CSVs are items of `snakemake --report` (workflow/report/metrics.rst), by preset and case."""
+    csv = [report(path, caption="../workflow/report/metrics.rst", category=p, subcategory=c,
+                  labels={"table": "metrics of every run"}) for path, (p, c) in zip(metrics_of(runs), runs)]
+    return {"csv": csv, "nc": [f"data/metrics/{p}/{c}.nc" for p, c in runs]}
+
+
+def case_metrics(case):
+    """The metrics table of one case of the rule's preset (rule extract_metrics' output)."""
+    return METRICS_CSV.replace("{case}", case)
+
+
+# Items of `snakemake --report report.html` (rules/report.smk): outputs wrapped in report(...) with a caption of
+# workflow/report/ (a caption's path is relative to the rule's own file in rules/), category the preset (or the
+# design, the reproduction report, the studies) and subcategory the case.
+from sepipe.rendering.figure_catalog import by_id as _thesis_figure
+
+TABLE_CASES = {"table_4_1": "station_mass", "table_4_2": "station_mass", "table_4_3": "climber_mass",
+               "table_4_4": "counterweight_mass", "design": "design", "convergence": "convergence"}
+
+
+def report_figure(path, fig):
+    """The PNG of thesis figure ``fig`` ("4_01") as a report item: category its preset, subcategory its case."""
+    spec = _thesis_figure(fig)
+    return report(path, caption="../workflow/report/thesis_figure.rst", category="{preset}",
+                  subcategory=spec.case or "design (no run)",
+                  labels={"figure": f"Fig. 4.{spec.number}", "shows": spec.caption, "thesis": spec.numbers})
+
+
+def report_table(path, table):
+    """A table's CSV as a report item: category its preset, subcategory the case it is computed from."""
+    return report(path, caption="../workflow/report/thesis_table.rst", category="{preset}",
+                  subcategory=TABLE_CASES[table], labels={"table": table.replace("table_", "Table ").replace("_", ".")})
+
+
+def report_design(path, label):
+    """A chapter-2 design figure as a report item (category "design")."""
+    return report(path, caption="../workflow/report/design_figure.rst", category="design", subcategory="chapter 2",
+                  labels={"figure": label})
+
+
+def report_item(path, subcategory, label, caption="../workflow/report/report_item.rst"):
+    """An output of the report stage as an item of the category "reproduction report"."""
+    return report(path, caption=caption, category="reproduction report", subcategory=subcategory,
+                  labels={"item": label})
+
+
+def report_study(path, study, label):
+    """An output of a study as a report item: category "studies", subcategory the study."""
+    return report(path, caption="../workflow/report/studies_item.rst", category="studies", subcategory=study,
+                  labels={"item": label})

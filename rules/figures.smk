@@ -1,5 +1,6 @@
 # Stage 4, figures: the thesis' Figures 4.1-4.14 per preset, the convergence figure and the chapter-2 design
-# curves -> figures/{preset}/, figures/design/ (PNG and PDF).
+# curves -> figures/{preset}/, figures/design/ (PNG and PDF). The PNGs are items of `snakemake --report`
+# (captions in workflow/report/), by preset and case.
 
 
 rule plot_figures:
@@ -9,7 +10,8 @@ rule plot_figures:
         runs=expand(rules.simulate_case.output[0], case=FIGURE_CASES, allow_missing=True),
         code=ANALYSIS_CODE + RENDERING_CODE + SIM_CODE,
     output:
-        expand("figures/{{preset}}/fig_{fig}.{ext}", fig=FIGURES, ext=["png", "pdf"]),
+        [report_figure(f"figures/{{preset}}/fig_{fig}.png", fig) if ext == "png"
+         else f"figures/{{preset}}/fig_{fig}.{ext}" for fig in FIGURES for ext in ("png", "pdf")],
     log:
         "logs/plot_figures/{preset}.log",
     priority: 10  # about its job-seconds (rules/simulate.smk: SIMULATE_PRIORITY)
@@ -25,7 +27,8 @@ rule plot_convergence:
         csv=rules.compute_convergence.output.csv,
         code=ANALYSIS_CODE + RENDERING_CODE,
     output:
-        png="figures/{preset}/convergence.png",
+        png=report("figures/{preset}/convergence.png", caption="../workflow/report/convergence_figure.rst",
+                   category="{preset}", subcategory="convergence", labels={"figure": "convergence"}),
         pdf="figures/{preset}/convergence.pdf",
     log:
         "logs/plot_convergence/{preset}.log",
@@ -39,9 +42,9 @@ rule plot_design_figures:
         expand(CONSTANTS, preset=DESIGN_PRESETS),
         ANALYSIS_CODE + RENDERING_CODE + SIM_CODE,
     output:
-        area_tension_png="figures/design/area_tension.png",
+        area_tension_png=report_design("figures/design/area_tension.png", "area and tension along the ribbon"),
         area_tension_pdf="figures/design/area_tension.pdf",
-        counterweight_png="figures/design/counterweight_mass.png",
+        counterweight_png=report_design("figures/design/counterweight_mass.png", "counterweight mass vs ribbon length"),
         counterweight_pdf="figures/design/counterweight_mass.pdf",
     log:
         "logs/plot_design_figures.log",

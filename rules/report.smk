@@ -1,5 +1,11 @@
 # Stage 5, report: sensitivity of the thesis baseline, the printed-equations variant, the climber balance and
 # the reproduction report report/REPRODUCTION.md (with the tables and figures behind it).
+# `snakemake --report report.html` collects the results marked report(...) in rules/*.smk into one browsable HTML
+# file, by preset and case (captions: workflow/report/); this stage's own items are in the category
+# "reproduction report".
+report: "../workflow/report/workflow.rst"
+
+
 REPORT_CASES = [c for c in ["station_mass", "counterweight_mass", "climber_mass", "station_offset",
                              "convergence", "convergence_legendre", "convergence_fem"] if c in CASES]
 REPORT_CONFIG = ["conf/config.yaml", "conf/constants/thesis.yaml", "conf/constants/consistent.yaml",
@@ -19,10 +25,10 @@ rule compute_sensitivity:
         REPORT_CONFIG,
         SENSITIVITY_CODE,
     output:
-        sensitivity="data/report/sensitivity.csv",
-        attribution="data/report/attribution.csv",
-        design_checks="data/report/design_checks.csv",
-        linear_periods="data/report/linear_periods.csv",
+        sensitivity=report_item("data/report/sensitivity.csv", "sensitivity", "sensitivity of the baseline"),
+        attribution=report_item("data/report/attribution.csv", "sensitivity", "attribution of the deviations"),
+        design_checks=report_item("data/report/design_checks.csv", "sensitivity", "design checks"),
+        linear_periods=report_item("data/report/linear_periods.csv", "sensitivity", "linear periods"),
     log:
         "logs/compute_sensitivity.log",
     priority: 17  # about its job-seconds (rules/simulate.smk: SIMULATE_PRIORITY)
@@ -37,7 +43,7 @@ rule compute_printed_variant:
         REPORT_CONFIG,
         PRINTED_CODE,
     output:
-        variant="data/report/printed_variant.csv",
+        variant=report_item("data/report/printed_variant.csv", "printed equations", "printed-equations variant"),
     log:
         "logs/compute_printed_variant.log",
     priority: 30  # about its job-seconds (rules/simulate.smk: SIMULATE_PRIORITY)
@@ -46,6 +52,8 @@ rule compute_printed_variant:
 
 
 # its own rule, so that it runs beside compute_printed_variant (each about 45-100 s on one core)
+
+
 rule compute_printed_explanations:
     input:
         REPORT_CONFIG,
@@ -53,7 +61,8 @@ rule compute_printed_explanations:
     output:
         # competing stiff-upper explanations (sepipe.forensics.explanations): tidy table and per-explanation scores
         explanations="data/report/printed_explanations.csv",
-        scores="data/report/printed_explanation_scores.csv",
+        scores=report_item("data/report/printed_explanation_scores.csv", "printed equations",
+                           "scores of the stiff-upper explanations"),
     log:
         "logs/compute_printed_explanations.log",
     priority: 60  # about its job-seconds (rules/simulate.smk: SIMULATE_PRIORITY)
@@ -69,7 +78,7 @@ rule compute_climber_balance:
         SIM_CODE + ANALYSIS_CODE + RENDERING_CODE,
     output:
         csv="data/report/climber_balance.csv",
-        png="report/figures/climber_balance.png",
+        png=report_item("report/figures/climber_balance.png", "figures", "climber balance (Fig. 4.13 extended)"),
     log:
         "logs/compute_climber_balance.log",
     priority: 23  # about its job-seconds (rules/simulate.smk: SIMULATE_PRIORITY)
@@ -95,11 +104,12 @@ rule make_report:
         figures=REPORT_FIGURES,
         convergence_figures=REPORT_CONVERGENCE_FIGURES,
     output:
-        report="report/REPRODUCTION.md",
-        fig_station_mass="report/figures/station_mass.png",
-        fig_convergence="report/figures/convergence.png",
-        tables="data/report/thesis_tables.csv",
-        convergence="data/report/convergence.csv",
+        report=report_item("report/REPRODUCTION.md", "report", "REPRODUCTION.md"),
+        fig_station_mass=report_item("report/figures/station_mass.png", "figures",
+                                     "Tables 4.1-4.2 against the station mass, three presets"),
+        fig_convergence=report_item("report/figures/convergence.png", "figures", "convergence of the first period"),
+        tables=report_item("data/report/thesis_tables.csv", "tables", "Tables 4.1-4.4, published and ours"),
+        convergence=report_item("data/report/convergence.csv", "tables", "convergence"),
         # sepipe version, git commit and time of this build (not committed; the report names no commit)
         provenance="data/report/provenance.yaml",
     log:

@@ -39,11 +39,6 @@ TABLE_RUNS = [(p, c) for p in PRESETS for c in CASES if c not in CONVERGENCE_CAS
 CONVERGENCE_RUNS = [(p, c) for p in PRESETS for c in CONVERGENCE_CASES]
 
 
-def metrics_outputs(runs):
-    """The metrics tables of (preset, case) pairs: the CSV and the NetCDF of each case, in the order of runs."""
-    return {"csv": metrics_of(runs), "nc": [f"data/metrics/{p}/{c}.nc" for p, c in runs]}
-
-
 # Metric extraction in three jobs (workflow/scripts/extract_metrics.py), not one per case: a job's interpreter
 # start-up (about 2 s: sepipe imports xarray, hydra, scipy, numba) was most of its time. The three groups follow
 # the readers, so an edited case re-extracts only its group: the thesis cases (tables, figures, report), the

@@ -13,7 +13,8 @@ rule plot_transit:
         metrics=TRANSIT_METRICS,
         code=RENDERING_CODE,
     output:
-        **TRANSIT_FIGURES,
+        **{name: report_study(path, f"transit ({TRANSIT['preset']} preset)", name)
+           for name, path in TRANSIT_FIGURES.items()},
     log:
         "logs/plot_transit.log",
     script:
@@ -27,9 +28,11 @@ rule compute_control_locus:
         f"conf/case/{CONTROL_CASES[0]}.yaml",
         code=SIM_CODE + ANALYSIS_CODE,
     output:
-        locus="data/studies/control_locus.csv",
-        best="data/studies/control_best_gain.csv",
-        delay="data/studies/control_delay.csv",
+        locus=report_study("data/studies/control_locus.csv", f"control ({CONTROL['preset']} preset)", "gain locus"),
+        best=report_study("data/studies/control_best_gain.csv", f"control ({CONTROL['preset']} preset)",
+                          "optimal gains"),
+        delay=report_study("data/studies/control_delay.csv", f"control ({CONTROL['preset']} preset)",
+                           "sensor delay"),
     log:
         "logs/compute_control_locus.log",
     params:
@@ -45,7 +48,8 @@ rule plot_control:
         best=rules.compute_control_locus.output.best,
         code=RENDERING_CODE,
     output:
-        **CONTROL_FIGURES,
+        **{name: report_study(path, f"control ({CONTROL['preset']} preset)", name)
+           for name, path in CONTROL_FIGURES.items()},
     log:
         "logs/plot_control.log",
     script:
@@ -63,7 +67,7 @@ rule make_studies_report:
         **CONTROL_FIGURES,
         code=ANALYSIS_CODE + RENDERING_CODE,
     output:
-        report="report/STUDIES.md",
+        report=report_study("report/STUDIES.md", "report", "STUDIES.md"),
     log:
         "logs/make_studies_report.log",
     script:

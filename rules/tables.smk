@@ -1,10 +1,6 @@
 # Stage 3, tables: the thesis' Tables 4.1-4.4 and the design table per preset, and the convergence study
-# (both bases in N against FEM) -> data/tables/{preset}/.
-
-
-def case_metrics(case):
-    """The metrics table of one case of the rule's preset (rule extract_metrics' output)."""
-    return METRICS_CSV.replace("{case}", case)
+# (both bases in N against FEM) -> data/tables/{preset}/. The CSVs are items of `snakemake --report`
+# (workflow/report/thesis_table.rst), by preset and the case each table comes from.
 
 
 rule make_tables:
@@ -16,7 +12,8 @@ rule make_tables:
         climber_mass=case_metrics("climber_mass"),
         code=ANALYSIS_CODE + RENDERING_CODE + SIM_CODE,
     output:
-        **{f"{t}_{ext}": f"data/tables/{{preset}}/{t}.{ext}" for t in TABLES for ext in ("csv", "md")},
+        **{f"{t}_{ext}": report_table(f"data/tables/{{preset}}/{t}.csv", t) if ext == "csv"
+           else f"data/tables/{{preset}}/{t}.{ext}" for t in TABLES for ext in ("csv", "md")},
     log:
         "logs/make_tables/{preset}.log",
     script:
@@ -33,7 +30,7 @@ rule compute_convergence:
         convergence_fem=case_metrics("convergence_fem"),
         code=ANALYSIS_CODE + RENDERING_CODE + SIM_CODE,  # the FEM reference modes use the core
     output:
-        csv="data/tables/{preset}/convergence.csv",
+        csv=report_table("data/tables/{preset}/convergence.csv", "convergence"),
         md="data/tables/{preset}/convergence.md",
         summary="data/tables/{preset}/convergence_summary.csv",
     log:

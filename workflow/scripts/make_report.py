@@ -29,7 +29,7 @@ explanations = pd.read_csv(sm.input.printed_explanations)
 balance = pd.read_csv(sm.input.climber_balance)
 tab = thesis_tables(cat)
 conv = convergence_table(cat, linear)
-own = [("Tables 4.1-4.2: published vs ours", plot_station_mass(tab, sm.output.fig_station_mass)),
+own = [("Tables 4.1-4.2: published vs ours", plot_station_mass(tab, sm.output.fig_station_mass, cat)),
        ("Convergence of the first period", plot_convergence(conv, sm.output.fig_convergence))]
 text = build_report(cat, sens, attr, design, linear, figure_paths=list(sm.input.figures), own_figures=own,
                     meta={"provenance": sm.output.provenance}, forensic=forensic, balance=balance,

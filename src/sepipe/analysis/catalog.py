@@ -131,11 +131,19 @@ def write(df: pd.DataFrame, output, title: str) -> None:
     """Write a catalog as ``output`` (CSV) and the same name with ``.nc``; both replaced only if both wrote."""
     output = Path(output)
     ds = xr.Dataset.from_dataframe(df.rename_axis("run"))
+    # CF-1.8 (tests/test_cf_compliance.py): units and long_name on every variable, no standard_name (no CF name
+    # fits these parameters and metrics), integers written as 32-bit int (CF-1.8 has no int64), the run index a
+    # coordinate without _FillValue
+    ds["run"].attrs.update({"units": "1", "long_name": "run number in the catalog"})
+    ds["run"].encoding.update({"dtype": "int32", "_FillValue": None})
     for name in ds.data_vars:  # units from the column names' suffixes (thesis units)
         unit = next((u for suffix, u in UNITS.items() if name.endswith(suffix)), None)
         if unit:
             ds[name].attrs["units"] = unit
         ds[name].attrs["long_name"] = name.replace("_", " ")
+        if ds[name].dtype.kind in "iu":  # a count beyond int32 is written as double (exact to 2**53)
+            fits = ds[name].size == 0 or abs(ds[name]).max() < 2**31
+            ds[name].encoding["dtype"] = "int32" if fits else "float64"
     ds.attrs.update(provenance())
     ds.attrs["title"] = title
     with atomic_output(output) as tmp_csv, atomic_output(output.with_suffix(".nc")) as tmp_nc:

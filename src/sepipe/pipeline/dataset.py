@@ -2,6 +2,13 @@
 
 Units at this edge are the thesis': km, h, t. Attributes are strings or numbers only (netCDF4 rejects
 bool, dict and datetime attributes).
+
+CF-1.8 (checked by the IOOS compliance-checker in tests/test_cf_compliance.py): every variable has ``units`` and
+``long_name``; no ``standard_name``, since none of the CF table's names describes a ribbon's displacement,
+its modes or a run's elapsed time. ``time`` is the time since the start of the run in hours, a plain
+coordinate (CF's ``standard_name: time`` needs a reference date, ``hours since ...``, which a simulation
+from t = 0 has not). Coordinate variables carry no ``_FillValue`` (CF 2.5.1) and integer coordinates are
+written as 32-bit ``int`` (CF-1.8's integer type; xarray would write int64): :func:`cf_coordinate`.
 """
 from __future__ import annotations
 
@@ -16,6 +23,15 @@ from .provenance import provenance
 
 def _var(dims, data, units, long_name):
     return (dims, np.asarray(data), {"units": units, "long_name": long_name})
+
+
+def cf_coordinate(name, data, attrs) -> tuple:
+    """A coordinate variable as CF wants it on disk: no ``_FillValue`` (CF 2.5.1), integers as 32-bit ``int``."""
+    data = np.asarray(data)
+    encoding = {"_FillValue": None}
+    if data.dtype.kind in "iu":
+        encoding["dtype"] = "int32"
+    return (name, data, attrs, encoding)
 
 
 def modes_dataset(model, mo) -> xr.Dataset:
@@ -33,8 +49,8 @@ def modes_dataset(model, mo) -> xr.Dataset:
             "mode_shape_upper": _var(("mode", "xi"), sign * upper / peak, "1",
                                      "mode shape, upper ribbon relative to the station"),
         },
-        coords={"mode": ("mode", k, {"long_name": "mode number, longest period first"}),
-                "xi": ("xi", model.xi, {"units": "1", "long_name": "s / segment length"})},
+        coords={"mode": cf_coordinate("mode", k, {"units": "1", "long_name": "mode number, longest period first"}),
+                "xi": cf_coordinate("xi", model.xi, {"units": "1", "long_name": "s / segment length"})},
     )
 
 
@@ -75,10 +91,11 @@ def run_dataset(cfg: DictConfig, model, eq, mo, traj, energy=None) -> xr.Dataset
         data["climber_displacement"] = _var("time", pr["climber"] @ traj.q / KM, "km",
                                             "climber displacement from its reference position")
     ds = xr.Dataset(data, coords={
-        "time": ("time", t_h, {"units": "h", "long_name": "time"}),
+        "time": cf_coordinate("time", t_h, {"units": "h", "long_name": "time since the start of the run"}),
         "coord": ("coord", model.coord_names, {"long_name": "generalized coordinate"}),
     })
-    ds = ds.merge(modes_dataset(model, mo))
+    if mo is not None:  # a planar run merges its own modes (pipeline.planar_run)
+        ds = ds.merge(modes_dataset(model, mo))
     ke_max = float(np.max([0.5 * v @ (model.M @ v) for v in traj.qdot.T]))
     drift = float(np.abs(energy - energy[0]).max())
     ds.attrs.update(provenance(cfg))

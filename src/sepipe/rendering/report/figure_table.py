@@ -1,5 +1,5 @@
 """Report section "Figures 4.1-4.14": each thesis figure's caption numbers beside ours, with links to the
-pipeline's figures (:data:`sepipe.rendering.figure_catalog.CATALOG`)."""
+pipeline's figures (:data:`sepipe.rendering.figure_catalog.CATALOG`), then the figures inline, every preset's."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -13,7 +13,7 @@ from ..figure_catalog import CATALOG, ThesisFigure
 from ..markdown import NOT_APPLICABLE, md_table
 from .prose import fill
 
-__all__ = ["figures_markdown"]
+__all__ = ["figures_markdown", "gallery_markdown"]
 
 T = "figures"
 # design checks quoted for Fig. 4.13 (sepipe.analysis.sensitivity.design_table quantities)
@@ -71,4 +71,19 @@ def figures_markdown(cat: pd.DataFrame, design: pd.DataFrame, figure_paths=(), o
     text = md_table(["fig.", "thesis caption", "thesis numbers", "ours: thesis preset", "ours: consistent preset",
                      "our figure"], rows)
     own = "\n\n".join(f"![{name}](figures/{Path(path).name})" for name, path in own_figures)
-    return text + ("\n\n" + own if own else "")
+    return text + ("\n\n" + own if own else "") + gallery_markdown(figure_paths)
+
+
+def gallery_markdown(figure_paths=()) -> str:
+    """The thesis figures inline: per figure its caption line and the image of every preset that has it, in the
+    order of ``figure_paths`` (``figures/{preset}/fig_4_XX.png``); empty without figures."""
+    paths = [str(p) for p in figure_paths]
+    parts = []
+    for fig in CATALOG:
+        mine = [p for p in paths if Path(p).name == f"fig_{fig.id}.png"]
+        if not mine:
+            continue
+        images = " ".join(f"![Fig. 4.{fig.number}, {Path(p).parent.name} preset](../{p})" for p in mine)
+        parts.append(fill(T, "gallery.figure", number=fig.number, caption=fig.caption, numbers=fig.numbers)
+                     + "\n\n" + images)
+    return "\n\n" + "\n\n".join([fill(T, "gallery.head"), *parts]) if parts else ""

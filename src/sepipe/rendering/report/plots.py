@@ -1,5 +1,5 @@
-"""The report's own figures (``report/figures/``): Tables 4.1-4.2 against m_s, the convergence summary and the
-climber balance. Each function draws, saves one PNG and returns its path.
+"""The report's own figures (``report/figures/``): Tables 4.1-4.2 against m_s (three presets), the convergence
+summary and the climber balance. Each function draws, saves one PNG and returns its path.
 
 They keep matplotlib's PNG metadata (``software_tag``), which they have carried since they were first
 committed, so that they stay byte-identical on the same matplotlib.
@@ -10,10 +10,13 @@ from pathlib import Path
 
 import pandas as pd
 
+from ...analysis.verdicts import thesis_tables
 from ..convergence_plot import convergence_figure
 from ..style import figure, save
 
-__all__ = ["plot_climber_balance", "plot_convergence", "plot_station_mass"]
+__all__ = ["plot_climber_balance", "plot_convergence", "plot_station_mass", "printed_tables"]
+
+PRINTED = "thesis_printed"  # the preset that reproduces the published periods (docs/printed_equations.md)
 
 
 def _masses(rows) -> list[float]:
@@ -21,8 +24,17 @@ def _masses(rows) -> list[float]:
     return [float(r.split("=")[1].split()[0]) for r in rows]
 
 
-def plot_station_mass(tab: pd.DataFrame, path) -> Path:
-    """Table 4.1 / 4.2: published vs ours (both presets) against m_s.
+def printed_tables(cat: pd.DataFrame) -> pd.DataFrame:
+    """:func:`sepipe.analysis.verdicts.thesis_tables` of the ``thesis_printed`` preset's runs in ``cat`` (that
+    function covers the thesis and consistent presets), with ``preset`` = ``thesis_printed``; empty without
+    such runs."""
+    runs = cat[cat["preset"] == PRINTED].assign(preset="thesis")
+    tab = thesis_tables(runs) if len(runs) else pd.DataFrame(columns=["table", "preset", "row", "quantity"])
+    return tab.assign(preset=PRINTED)
+
+
+def plot_station_mass(tab: pd.DataFrame, path, cat: pd.DataFrame | None = None) -> Path:
+    """Table 4.1 / 4.2: published vs ours (thesis, consistent and, with ``cat``, thesis_printed) against m_s.
 
     Parameters
     ----------
@@ -30,23 +42,32 @@ def plot_station_mass(tab: pd.DataFrame, path) -> Path:
         :func:`sepipe.analysis.verdicts.thesis_tables`.
     path : str or pathlib.Path
         The PNG.
+    cat : pandas.DataFrame, optional
+        The run catalog: its ``thesis_printed`` runs (the preset that reproduces the published numbers) are
+        drawn too (:func:`printed_tables`).
 
     Returns
     -------
     pathlib.Path
     """
+    if cat is not None:
+        tab = pd.concat([tab, printed_tables(cat)], ignore_index=True)
     fig, axes = figure(1, 2, figsize=(9, 3.4))
     for ax, (table, qty, ylabel) in zip(axes, (("4.1", "T_1 linear (h)", "period (h)"),
                                                ("4.2", "A_s (km)", "station amplitude (km)"))):
         t = tab[(tab["table"] == table) & (tab["quantity"] == qty)]
         ax.plot(_masses(t[t["preset"] == "thesis"]["row"]), t[t["preset"] == "thesis"]["published"], "ko-",
                 label="thesis (published)")
-        for preset, style in (("thesis", "s--"), ("consistent", "^:")):
+        for preset, style in (("thesis", "s--"), ("consistent", "^:"), (PRINTED, "D-.")):
             g = t[t["preset"] == preset]
+            if g.empty:
+                continue
             ax.plot(_masses(g["row"]), g["ours"], style, label=f"ours, {preset}")
         if table == "4.1":
-            g = tab[(tab["table"] == "4.1") & (tab["quantity"] == "T_s dominant (h)") & (tab["preset"] == "thesis")]
-            ax.plot(_masses(g["row"]), g["ours"], "x", label="ours, thesis, dominant")
+            for preset, style in (("thesis", "x"), (PRINTED, "+")):
+                g = tab[(tab["table"] == "4.1") & (tab["quantity"] == "T_s dominant (h)") & (tab["preset"] == preset)]
+                if len(g):
+                    ax.plot(_masses(g["row"]), g["ours"], style, ms=8, label=f"ours, {preset}, dominant")
         ax.set_xlabel("station mass m_s (t)")
         ax.set_ylabel(ylabel)
         ax.grid(alpha=0.3)
