@@ -214,6 +214,11 @@ class TransitSystem:
         F = self.m * (Jc.T @ qddot + a_tr - f)
         return qddot, F, F * b * v
 
+    def sample(self, t, q, qdot, segs):
+        """Drive force F_c (N), power P_c (W) and radius r_c (m) at one sample, each (k,)."""
+        _, F, P = self.evaluate(t, q, qdot, segs)
+        return F, P, self.kinematics(t, q, qdot, segs)[1]
+
     def rhs(self, t, y, segs=None):
         """f(t, y) for y = (q, qdot) (m, m/s): returns (qdot, qddot). ``segs``: pieces (default: at t)."""
         n = self.model.n

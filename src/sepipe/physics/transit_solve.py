@@ -71,14 +71,12 @@ class _Scipy:
         return (sol.y if ok else None), int(sol.nfev), sol.message
 
     def outputs(self, segs, ta, tb, ts, Y):
-        """F, P, r, rdot (k, len(ts)) at the samples ts."""
+        """F, P, r (k, len(ts)) at the samples ts (the system's ``sample``)."""
         n, sy = self.system.model.n, self.system
-        out = np.empty((4, sy.m.size, ts.size))
+        out = np.empty((3, sy.m.size, ts.size))
         for i, t in enumerate(ts):
-            q, qdot = Y[:n, i], Y[n:2 * n, i]
-            _, out[0, :, i], P = sy.evaluate(t, q, qdot, segs)
-            out[1, :, i] = P[:sy.m.size]
-            _, out[2, :, i], _, out[3, :, i], _, _ = sy.kinematics(t, q, qdot, segs)
+            F, P, r = sy.sample(t, Y[:n, i], Y[n:2 * n, i], segs)
+            out[0, :, i], out[1, :, i], out[2, :, i] = F, P[:sy.m.size], r
         return out
 
 
@@ -123,7 +121,7 @@ class _Cyrk:
         return (res.y if ok else None), int(12 * res.steps_taken), res.message
 
     def outputs(self, segs, ta, tb, ts, Y):
-        return self.tk.outputs(np.ascontiguousarray(ts), np.ascontiguousarray(Y), *self._args(segs, ta, tb))
+        return self.tk.outputs(np.ascontiguousarray(ts), np.ascontiguousarray(Y), *self._args(segs, ta, tb))[:3]
 
 
 class _CyrkControlled(_Cyrk):
@@ -151,10 +149,11 @@ def simulate(system: TransitSystem, q0, qdot0, duration_s: float, n_out: int, rt
     if backend not in BACKENDS:
         raise ValueError(f"sim.backend: must be one of {', '.join(BACKENDS)} (got {backend!r})")
     controlled = getattr(system, "compiled_family", None) is not None
-    compiled_ok = (system.rows.family is not None or controlled) and not system.model.sparse
+    own = getattr(system, "compiled_path", None)  # a system with its own compiled path (the planar ribbon)
+    compiled_ok = own is not None or ((system.rows.family is not None or controlled) and not system.model.sparse)
     if backend == "cyrk" and not compiled_ok:
         raise ValueError("sim.backend: cyrk needs an assumed-modes ribbon (model.method=assumed_modes)")
-    fast = _CyrkControlled if controlled else _Cyrk
+    fast = own or (_CyrkControlled if controlled else _Cyrk)
     path = fast(system) if backend == "cyrk" or (backend == "auto" and compiled_ok) else _Scipy(system)
     n, k = system.model.n, system.m.size
     n_work = getattr(system, "n_work", k)  # a controlled ribbon adds its actuator's work (controlled_transit)
@@ -162,7 +161,8 @@ def simulate(system: TransitSystem, q0, qdot0, duration_s: float, n_out: int, rt
     edges = np.concatenate([[0.0], event_times(system, duration_s), [duration_s]])
     atol = np.concatenate([np.full(n, atol_m), np.full(n, atol_m * 1e-2), np.full(n_work, atol_J)])
     y = np.concatenate([np.asarray(q0, float), np.asarray(qdot0, float), np.zeros(n_work)])
-    Y, OUT, nfev, segs_prev = np.empty((2 * n + n_work, n_out)), np.empty((4, k, n_out)), 0, None
+    Y, OUT, nfev, segs_prev = np.empty((2 * n + n_work, n_out)), np.empty((3, k, n_out)), 0, None
+    E = np.empty(n_out)
     for i, (ta, tb) in enumerate(zip(edges[:-1], edges[1:])):
         segs = system.segments(0.5 * (ta + tb))
         if segs_prev is not None and segs != segs_prev:
@@ -179,12 +179,11 @@ def simulate(system: TransitSystem, q0, qdot0, duration_s: float, n_out: int, rt
         Y[:, sel] = sol[:, :sel.size]
         if sel.size:
             OUT[:, :, sel] = path.outputs(segs, ta, tb, t_out[sel], Y[:, sel])
+            E[sel] = [system.energy(t_out[j], Y[:n, j], Y[n:2 * n, j], segs) for j in sel]  # (MC10)
         y = sol[:, -1]
     q, qdot, W, W_extra = Y[:n], Y[n:2 * n], Y[2 * n:2 * n + k], Y[2 * n + k:]
     s, v = (np.array([getattr(tr, f)(t_out) for tr in system.transits]) for f in ("position", "speed"))
-    F, P, r, rdot = OUT
-    E = np.array([system.model.energy(q[:, j], qdot[:, j]) + system.climber_energy(r[:, j], rdot[:, j])
-                  for j in range(n_out)])
+    F, P, r = OUT
     return TransitRun(t=t_out, q=q, qdot=qdot, position=s, speed=v, radius=r, force=F, power=P, work=W,
                       energy=E, events=edges[1:-1], nfev=nfev, integrator=f"{path.name}, rtol {rtol:g}",
                       extra_work=W_extra)

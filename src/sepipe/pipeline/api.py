@@ -18,7 +18,9 @@ from ..physics.statics import solve_equilibrium
 from .control_run import simulate_control
 from .dataset import modes_dataset, run_dataset
 from .parameters import to_params
-from .schema import Actuator, Basis, Initial, Method, Motion, Shape, UpperBasis
+from .planar_run import compute_modes as compute_planar_modes
+from .planar_run import planar_modes_dataset, simulate_planar
+from .schema import Actuator, Basis, Dynamics, Initial, Method, Motion, Shape, UpperBasis
 from .stability import checked_modes
 from .transit_run import simulate_transit
 from .validation import validate
@@ -42,10 +44,16 @@ def design(cfg: DictConfig) -> dict:
 
 
 def modes(cfg: DictConfig) -> xr.Dataset:
-    """Linear modes about the static equilibrium: ``period`` (h) along ``mode``, longest first, and shapes."""
+    """Linear modes about the static equilibrium: ``period`` (h) along ``mode``, longest first, and shapes.
+
+    With ``model.dynamics=planar``: the in-plane (gyroscopic) and out-of-plane modes, longest first, with
+    ``mode_label`` (pendulum, lateral, longitudinal, out_of_plane_pendulum, out_of_plane), ``mode_plane`` and
+    ``kinetic_fraction`` (:func:`sepipe.pipeline.planar_run.planar_modes_dataset`)."""
     validate(cfg)
     model = build_model(cfg)
     eq = solve_equilibrium(model)
+    if Dynamics(cfg.model.dynamics) is Dynamics.planar:  # in- and out-of-plane, labelled (planar_run)
+        return planar_modes_dataset(model, compute_planar_modes(cfg, model, eq.q))
     mo = checked_modes(cfg, model, eq.q, cfg.model.n_linear_modes)
     return modes_dataset(model, mo)
 
@@ -61,6 +69,8 @@ def initial_state(cfg: DictConfig, model: Model, eq_q: np.ndarray, mo) -> tuple[
 def simulate(cfg: DictConfig) -> xr.Dataset:
     """Nonlinear response over ``sim.duration_h`` as a dataset in thesis units (see :mod:`sepipe.pipeline.dataset`)."""
     validate(cfg)
+    if Dynamics(cfg.model.dynamics) is Dynamics.planar:
+        return simulate_planar(cfg, build_model)
     if Motion(cfg.climber.motion) is Motion.transit:
         return simulate_transit(cfg, build_model)
     if Actuator(cfg.control.actuator) is not Actuator.none:

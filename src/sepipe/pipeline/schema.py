@@ -31,6 +31,11 @@ class Basis(str, Enum):
     legendre_log = "legendre_log"  # the same polynomials in ln(r0), fastest convergence (same docs)
 
 
+class Dynamics(str, Enum):
+    longitudinal = "longitudinal"  # radial motion only, the thesis (default)
+    planar = "planar"  # radial + along-track (+ out-of-plane) fields, Coriolis (sepipe.physics.planar)
+
+
 class Motion(str, Enum):
     static = "static"  # the thesis' climber at climber.position_km
     transit = "transit"  # climbers moving from climber.start_km to climber.end_km (sepipe.physics.climbers)
@@ -128,6 +133,8 @@ class ModelConfig:
     n_linear_modes: int = 6
     upper_basis: UpperBasis = UpperBasis.lowest  # assumed modes only
     basis: Basis = Basis.sine  # assumed modes only: shape-function family of both segments
+    dynamics: Dynamics = Dynamics.longitudinal  # planar: in-plane motion with Coriolis (docs/derivation.md 11)
+    out_of_plane: bool = False  # planar only: add the out-of-plane (north) field
 
 
 @dataclass
@@ -137,6 +144,8 @@ class SimConfig:
     initial: Initial = Initial.rest
     initial_station_offset_km: float = 0.0
     initial_shape: Shape = Shape.static_load
+    initial_along_track_km: float = 0.0  # planar: station offset east, static shape of a point load
+    initial_out_of_plane_km: float = 0.0  # planar with model.out_of_plane: station offset north
     solver: str = "DOP853"
     backend: str = "auto"  # auto | scipy | cyrk (compiled DOP853, assumed modes only)
     rtol: float = 1e-9

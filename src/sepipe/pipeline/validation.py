@@ -8,7 +8,7 @@ from ..physics.integrate import BACKENDS, CYRK_NEEDS
 from ..physics.params import KM, check_range
 from ..physics.transit import Transit
 from .parameters import geometry_checks, to_params, unstretched_length_km
-from .schema import SOLVERS, Actuator, Method, Motion, Place
+from .schema import SOLVERS, Actuator, Dynamics, Method, Motion, Place
 
 
 def _check(key: str, value, lo=None, hi=None, lo_open=False):
@@ -64,6 +64,31 @@ def validate(cfg: DictConfig) -> None:
     if Motion(cfg.climber.motion) is Motion.transit:
         validate_transit(cfg)
     validate_control(cfg)
+    validate_dynamics(cfg)
+
+
+def validate_dynamics(cfg: DictConfig) -> None:
+    """Checks of ``model.dynamics`` and the keys that only a planar run reads."""
+    m, s = cfg.model, cfg.sim
+    planar = Dynamics(m.dynamics) is Dynamics.planar
+    for key in ("initial_along_track_km", "initial_out_of_plane_km"):
+        _check(f"sim.{key}", s[key], -5000.0, 5000.0)
+        if s[key] != 0.0 and not planar:
+            raise ValueError(f"sim.{key}: only with model.dynamics=planar (got {s[key]:g})")
+    if m.out_of_plane and not planar:
+        raise ValueError("model.out_of_plane: only with model.dynamics=planar")
+    if s.initial_out_of_plane_km != 0.0 and not m.out_of_plane:
+        raise ValueError("sim.initial_out_of_plane_km: needs model.out_of_plane=true")
+    if not planar:
+        return
+    if Actuator(cfg.control.actuator) is not Actuator.none:
+        raise ValueError("control.actuator: the planar model has no actuator yet (control.actuator must be "
+                         f"none with model.dynamics=planar; got {cfg.control.actuator})")
+    if s.solver != "DOP853":
+        raise ValueError(f"sim.solver: a planar run integrates with DOP853 (got {s.solver})")
+    if Motion(cfg.climber.motion) is Motion.transit and Method(m.method) is not Method.assumed_modes:
+        raise ValueError("model.method: a planar transit needs model.method=assumed_modes (a FEM ribbon "
+                         "has no compiled planar path; the convergence study runs FEM without climbers)")
 
 
 def derive(cfg: DictConfig) -> None:

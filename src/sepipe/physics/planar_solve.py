@@ -1,0 +1,109 @@
+"""Time integration of the planar ribbon: free motion (P3) and climbers in transit (P12).
+
+Two paths: ``scipy`` (``solve_ivp`` DOP853 on the Python right-hand sides of
+:class:`~sepipe.physics.planar.PlanarModel` / :class:`~sepipe.physics.planar_transit.PlanarTransitSystem`,
+any discretization) and ``cyrk`` (CyRK's DOP853 on the numba kernel of :mod:`sepipe.physics.planar_kernels`,
+assumed-modes ribbons). ``auto`` takes ``cyrk`` for assumed modes. Transits go through
+:func:`sepipe.physics.transit_solve.simulate` (interval splitting at breakpoints and kinks, momentum jumps),
+to which :class:`CyrkPlanar` is the compiled path. SI units.
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy
+import scipy.linalg as sla
+from scipy.integrate import solve_ivp
+
+from . import transit_kernels as tk
+from .integrate import BACKENDS, Trajectory
+from .planar import PlanarModel
+
+
+def kernel_arrays(pm: PlanarModel, family=None) -> tuple:
+    """The fixed kernel arguments (r0, J, w, D, c_el, M^-1) and the packed rows + geo of ``family``
+    ((basis, N, upper_first); None: a sine family of the right size, unused without climbers)."""
+    m, p = pm.base, pm.params
+    c = np.ascontiguousarray
+    Minv = sla.cho_solve(sla.cho_factor(m.M), np.eye(m.n))
+    fixed = (c(m.r0), c(m.J), c(m.w), c(m.D), c(m.c_el), c(Minv))  # M of the inertial points is in Minv
+    basis, N, first = family or ("sine", m.n // 2, 1)
+    ratio = (p.R + p.L01 * (1.0 + p.eps0)) / p.R
+    geo = np.array([p.L01, p.L02, p.R, 1.0 + p.eps0, p.Omega, p.mu, float(pm.n_fields)])
+    return fixed, tk.pack_rows(basis, N, first, ratio) + (geo,)
+
+
+def _no_climbers():
+    return np.zeros(0), np.zeros(0, dtype=np.int64), np.zeros((0, 4))
+
+
+def integrate_free(pm: PlanarModel, q0, qdot0, duration_s: float, n_out: int, rtol: float = 1e-9,
+                   atol_m: float = 1e-4, backend: str = "auto") -> Trajectory:
+    """Free motion (P3) from (q0, qdot0) sampled at ``n_out`` equally spaced times over [0, duration_s].
+
+    Tolerances: ``atol_m`` on displacements, atol_m / 100 s on velocities. Raises RuntimeError if the solver
+    fails or returns non-finite values; ``cyrk`` on a FEM ribbon is a ValueError."""
+    if backend not in BACKENDS:
+        raise ValueError(f"sim.backend: must be one of {', '.join(BACKENDS)} (got {backend!r})")
+    if backend == "cyrk" and pm.sparse:
+        raise ValueError("sim.backend: cyrk needs an assumed-modes ribbon (model.method=assumed_modes)")
+    if pm.constrain_lateral:
+        raise ValueError("integrate_free: a ribbon with constrain_lateral runs on the longitudinal model")
+    n = pm.n
+    y0 = np.concatenate([np.asarray(q0, float), np.asarray(qdot0, float)])
+    t_eval = np.linspace(0.0, duration_s, n_out)
+    atol = np.concatenate([np.full(n, atol_m), np.full(n, atol_m * 1e-2)])
+    if backend == "cyrk" or (backend == "auto" and not pm.sparse):
+        from CyRK import pysolve_ivp
+
+        from . import planar_kernels as pk
+
+        fixed, packed = kernel_arrays(pm)
+        m, seg, prof = _no_climbers()
+        res = pysolve_ivp(pk.rhs_inplace, (0.0, float(duration_s)), y0, method="DOP853", t_eval=t_eval,
+                          args=fixed + (m, seg, prof) + packed, rtol=rtol, atol=atol, pass_dy_as_arg=True)
+        if not res.success or res.y.shape != (2 * n, n_out) or not np.all(np.isfinite(res.y)):
+            raise RuntimeError(f"integration failed (cyrk DOP853, rtol={rtol:g}): {res.message}")
+        import CyRK
+        import numba
+
+        return Trajectory(t=t_eval, q=res.y[:n], qdot=res.y[n:], nfev=int(12 * res.steps_taken),
+                          integrator=f"CyRK {CyRK.__version__} DOP853 + numba {numba.__version__} planar RHS, "
+                                     f"rtol {rtol:g}")
+    sol = solve_ivp(pm.rhs, (0.0, duration_s), y0, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
+    if sol.status != 0 or not np.all(np.isfinite(sol.y)) or sol.y.shape[1] != n_out:
+        raise RuntimeError(f"integration failed (DOP853, rtol={rtol:g}): {sol.message}")
+    return Trajectory(t=sol.t, q=sol.y[:n], qdot=sol.y[n:], nfev=int(sol.nfev),
+                      integrator=f"scipy {scipy.__version__} solve_ivp DOP853 (planar), rtol {rtol:g}")
+
+
+class CyrkPlanar:
+    """Compiled interval solver of :func:`sepipe.physics.transit_solve.simulate` for a planar transit."""
+
+    def __init__(self, system):
+        import CyRK
+        import numba
+
+        from . import planar_kernels as pk
+
+        self.pk, self.system = pk, system
+        self.fixed, self.packed = kernel_arrays(system.model, system.rows.family)
+        self.fixed = self.fixed + (np.ascontiguousarray(system.m),)
+        self.name = f"CyRK {CyRK.__version__} DOP853 + numba {numba.__version__} planar RHS"
+
+    def _args(self, segs, ta, tb):
+        prof = np.empty((self.system.m.size, 4))
+        for c, tr in enumerate(self.system.transits):  # constant acceleration inside the interval
+            s, v, _ = tr.state(ta)
+            prof[c] = ta, s, v, tr.state(0.5 * (ta + tb))[2]
+        return self.fixed + (np.asarray(segs, dtype=np.int64), prof) + self.packed
+
+    def solve(self, segs, ta, tb, y, t_eval, rtol, atol):
+        from CyRK import pysolve_ivp
+
+        res = pysolve_ivp(self.pk.rhs_inplace, (float(ta), float(tb)), np.ascontiguousarray(y), method="DOP853",
+                          t_eval=t_eval, args=self._args(segs, ta, tb), rtol=rtol, atol=atol, pass_dy_as_arg=True)
+        ok = res.success and res.y.shape == (y.size, t_eval.size)
+        return (res.y if ok else None), int(12 * res.steps_taken), res.message
+
+    def outputs(self, segs, ta, tb, ts, Y):
+        return self.pk.outputs(np.ascontiguousarray(ts), np.ascontiguousarray(Y), *self._args(segs, ta, tb))
