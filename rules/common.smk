@@ -58,7 +58,8 @@ RENDERING_CODE = code("rendering")
 FORENSICS_CODE = code("forensics")
 # metric extraction is its own rule: editing it re-extracts without re-simulating
 METRICS_CODE = ["src/sepipe/analysis/metrics.py", "src/sepipe/analysis/catalog.py",
-                "src/sepipe/analysis/transit_metrics.py", "src/sepipe/analysis/control_metrics.py"]
+                "src/sepipe/analysis/transit_metrics.py", "src/sepipe/analysis/control_metrics.py",
+                "src/sepipe/analysis/planar_metrics.py"]
 
 FIGURES = [f"4_{k:02d}" for k in range(1, 15)]
 TABLES = ["table_4_1", "table_4_2", "table_4_3", "table_4_4", "design"]

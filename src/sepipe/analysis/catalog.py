@@ -19,6 +19,7 @@ from ..pipeline.provenance import provenance
 from ..pipeline.runner import run_case
 from .metrics import run_metrics
 from .control_metrics import control_metrics
+from .planar_metrics import planar_metrics
 from .transit_metrics import transit_metrics
 
 PARAMETERS = {  # column -> dotted config key
@@ -39,6 +40,7 @@ PARAMETERS = {  # column -> dotted config key
     "climber_depart_h": "climber.depart_h",
     "climber_count": "climber.count",
     "climber_spacing_h": "climber.spacing_h",
+    "dynamics": "model.dynamics",
     "initial": "sim.initial",
     "initial_station_offset_km": "sim.initial_station_offset_km",
     "initial_shape": "sim.initial_shape",
@@ -75,6 +77,7 @@ def row(path: Path, ds: xr.Dataset | None = None) -> dict:
     out.update(run_metrics(ds))
     out.update(transit_metrics(ds))
     out.update(control_metrics(ds))
+    out.update(planar_metrics(ds))
     out["n_coordinates"] = ds.attrs["n_coordinates"]
     out["energy_drift_relative"] = ds.attrs["energy_drift_relative"]
     out["rhs_evaluations"] = ds.attrs["rhs_evaluations"]

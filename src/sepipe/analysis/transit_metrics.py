@@ -43,7 +43,8 @@ def transit_metrics(ds) -> dict:
         "peak_dynamic_km": float(dyn.max()),
         "residual_amplitude_km": float(dyn[after].max()) if after.any() else float("nan"),
         "peak_displacement_km": float(np.abs(station - station[0]).max()),
-        "max_stress_ratio": float(ds.attrs["max_stress_Pa"] / ds.attrs["design_stress_Pa"]),
+        "max_stress_ratio": (float(ds.attrs["max_stress_Pa"] / ds.attrs["design_stress_Pa"])
+                             if "max_stress_Pa" in ds.attrs else float("nan")),  # a planar run has no stress
         "drive_peak_force_kN": float(np.abs(ds["drive_force"].values).max() / 1e3),
         "drive_peak_power_kW": float(np.abs(ds["drive_power"].values).max() / 1e3),
         "drive_work_GJ": float(ds["drive_work"].values[:, -1].sum() / 1e9),

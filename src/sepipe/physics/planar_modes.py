@@ -185,3 +185,31 @@ def pendulum_estimates(model: Model, qx) -> dict[str, float]:
 
 __all__ = ["PlanarModes", "stiffness_blocks", "in_plane_modes", "out_of_plane_modes", "planar_modes",
            "rigid_pendulum_omega", "pendulum_estimates"]
+
+
+def modal_amplitudes(model: Model, qx_eq, q, qdot, n_modes: int = 6):
+    """Complex amplitudes c_j of the in-plane modes in the state (q, qdot) about the equilibrium ``qx_eq``.
+
+    The state-space operator of (P7) is skew-adjoint in the energy inner product <z, w> = z^H diag(K, M) w, so
+    its eigenvectors phi_j are orthogonal there and c_j = <phi_j, z> / <phi_j, phi_j> with z = (q - q*, qdot);
+    the motion of mode j is 2 Re(c_j phi_j e^(i omega_j t)). Returns omega (k,), c (k,) and the coordinate shapes
+    phi (2n, k) (x then y), longest period first. In-plane states only (q = [qx; qy]).
+    """
+    n = model.n
+    omega, phi = in_plane_modes(model, qx_eq, n_modes)
+    K = stiffness_blocks(model, qx_eq)
+    dq = np.asarray(q, dtype=float).copy()
+    dq[:n] -= qx_eq
+    v = np.asarray(qdot, dtype=float)
+
+    def energy_form(a, b, av, bv):
+        kx = K["xx"] @ b[:n]
+        ky = K["yy"] @ b[n:]
+        return (np.conj(a[:n]) @ kx + np.conj(a[n:]) @ ky
+                + np.conj(av[:n]) @ (model.M @ bv[:n]) + np.conj(av[n:]) @ (model.M @ bv[n:]))
+
+    c = np.empty(omega.size, dtype=complex)
+    for j in range(omega.size):
+        ph, phv = phi[:, j], 1j * omega[j] * phi[:, j]
+        c[j] = energy_form(ph, dq, phv, v) / energy_form(ph, ph, phv, phv)
+    return omega, c, phi

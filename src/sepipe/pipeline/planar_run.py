@@ -21,7 +21,8 @@ part, same names) and, in thesis units:
 Attributes: ``dynamics``, ``out_of_plane``, ``pendulum_period_h``, ``out_of_plane_pendulum_period_h``,
 ``rigid_pendulum_period_h`` and ``lateral_no_coriolis_period_h`` (P9), ``energy_balance_relative``
 (max |E - E0 - W| / max(|W|, kinetic scale)), ``angular_momentum_balance_relative`` (max |dH - int tau dt| /
-max |int tau dt|, trapezoidal rule on the output grid). The stress of a planar transit is not computed.
+max |int tau dt|, trapezoidal rule on the output grid); with a transit the residual libration after the last
+arrival by modal projection (:func:`residual_libration`). The stress of a planar transit is not computed.
 """
 from __future__ import annotations
 
@@ -174,6 +175,7 @@ def simulate_planar(cfg: DictConfig, build_model) -> xr.Dataset:
     ds["q"] = _var(("time", "coord"), q.T / KM, "km", "generalized coordinates [x; y(; z)]")
     if transit:
         ds = _add_climbers(ds, system, run, segs, eq.q)
+        ds.attrs.update(residual_libration(cfg, system, run))
     est = planar_modes.pendulum_estimates(base, eq.q)
     labels = list(modes.label)
     torque_int = np.concatenate([[0.0], np.cumsum(0.5 * np.diff(t) * (F[1:, 1] + F[:-1, 1]) * p.R)])
@@ -192,6 +194,38 @@ def simulate_planar(cfg: DictConfig, build_model) -> xr.Dataset:
     })
     ds.attrs["energy_drift_relative"] = ds.attrs["energy_balance_relative"]
     return ds
+
+
+def residual_libration(cfg: DictConfig, system: PlanarTransitSystem, run) -> dict:
+    """The free libration a transit leaves: the state at the first sample after the last arrival projected on
+    the in-plane modes of the ribbon with the climbers parked where they arrived
+    (:func:`sepipe.physics.planar_modes.modal_amplitudes`). Attributes (degree):
+    ``libration_residual_pendulum_deg`` / ``..._counterweight_deg``: the pendulum mode's libration amplitude at
+    the station / counterweight; ``libration_residual_modes_deg``: the sum over the ``model.n_linear_modes``
+    longest in-plane modes of their station libration amplitudes (a bound on the residual swing). NaN when the
+    run ends before the arrival."""
+    names = ("libration_residual_pendulum_deg", "libration_residual_pendulum_counterweight_deg",
+             "libration_residual_modes_deg")
+    finish = max(tr.finish_s for tr in system.transits)
+    after = np.nonzero(run.t >= finish)[0]
+    if not after.size:
+        return {k: float("nan") for k in names}
+    j = int(after[0])
+    ends = [tr.end_m for tr in system.transits]
+    parked = system.parked(ends).base
+    q_end = solve_equilibrium(parked, q0=run.q[:parked.n, j]).q
+    omega, c, phi = planar_modes.modal_amplitudes(parked, q_end, run.q[:, j], run.qdot[:, j],
+                                                  cfg.model.n_linear_modes)
+    p, nb = parked.params, parked.n
+    arm_s = p.station_radius + parked.probes["station"] @ q_end - p.R
+    arm_c = p.R + (1.0 + p.eps0) * p.L0 + parked.probes["counterweight"] @ q_end - p.R
+    lib_s = 2.0 * np.abs(c) * np.abs(parked.probes["station"] @ phi[nb:]) / arm_s
+    lib_c = 2.0 * np.abs(c) * np.abs(parked.probes["counterweight"] @ phi[nb:]) / arm_c
+    mp = planar_modes.planar_modes(parked, q_end, cfg.model.n_linear_modes)
+    w_pend = mp.omega[list(mp.label).index("pendulum")]
+    k = int(np.argmin(np.abs(omega - w_pend)))
+    return dict(zip(names, (float(np.degrees(lib_s[k])), float(np.degrees(lib_c[k])),
+                            float(np.degrees(lib_s.sum())))))
 
 
 def _planar_variables(pm: PlanarModel, q, t, H, F) -> dict:
