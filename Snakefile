@@ -23,4 +23,5 @@ rule all:
         rules.make_report.output,
         rules.plot_transit.output,
         rules.plot_control.output,
+        rules.plot_planar.output,
         rules.make_studies_report.output,

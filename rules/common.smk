@@ -22,9 +22,12 @@ TRANSIT = config["studies"]["transit"]
 TRANSIT_CASES = list(TRANSIT["cases"])
 CONTROL = config["studies"]["control"]
 CONTROL_CASES = list(CONTROL["cases"])
+PLANAR = config["studies"]["planar"]
+PLANAR_CASES = list(PLANAR["cases"])
 TRANSIT_RUNS = [(TRANSIT["preset"], case) for case in TRANSIT_CASES]
 CONTROL_RUNS = [(CONTROL["preset"], case) for case in CONTROL_CASES]
-STUDY_RUNS = TRANSIT_RUNS + CONTROL_RUNS  # (preset, case) beyond PRESETS x CASES
+PLANAR_RUNS = [(PLANAR["preset"], case) for case in PLANAR_CASES]
+STUDY_RUNS = TRANSIT_RUNS + CONTROL_RUNS + PLANAR_RUNS  # (preset, case) beyond PRESETS x CASES
 _missing = [f"presets: {p} (no conf/constants/{p}.yaml)" for p in PRESETS if not Path(f"conf/constants/{p}.yaml").is_file()]
 _missing += [f"cases: {c} (no conf/case/{c}.yaml)" for c in CASES if not Path(f"conf/case/{c}.yaml").is_file()]
 _missing += [f"studies: {p}, {c} (no conf/constants/{p}.yaml or conf/case/{c}.yaml)" for p, c in STUDY_RUNS
@@ -72,9 +75,9 @@ TABLE_FILES = expand("data/tables/{preset}/{table}.{ext}", preset=PRESETS, table
 def overrides_for(wildcards):
     """The Hydra overrides of one (preset, case): the global ones, then the study's, then the study's for the
     case (``case_overrides``)."""
-    study = (TRANSIT["overrides"] if wildcards.case in TRANSIT_CASES else
-             CONTROL["overrides"] if wildcards.case in CONTROL_CASES else [])
-    own = CONTROL.get("case_overrides", {}).get(wildcards.case, []) if wildcards.case in CONTROL_CASES else []
+    studies = [st for st in (TRANSIT, CONTROL, PLANAR) if wildcards.case in st["cases"]]
+    study = studies[0]["overrides"] if studies else []
+    own = studies[0].get("case_overrides", {}).get(wildcards.case, []) if studies else []
     return OVERRIDES + list(study) + list(own)
 
 
@@ -85,7 +88,7 @@ def metrics_of(runs):
 
 wildcard_constraints:
     preset="|".join(sorted(set(PRESETS) | {p for p, _ in STUDY_RUNS})),
-    case="|".join(sorted(set(CASES) | set(TRANSIT_CASES) | set(CONTROL_CASES))),
+    case="|".join(sorted(set(CASES) | set(TRANSIT_CASES) | set(CONTROL_CASES) | set(PLANAR_CASES))),
 
 
 localrules: all, extract_metrics, extract_convergence_metrics, extract_study_metrics, collect_catalog, make_tables

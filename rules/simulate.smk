@@ -9,7 +9,9 @@
 # figures and reports wait for them. Cases not listed: 4 (a few one-minute runs).
 SIMULATE_PRIORITY = {"control_offset": 50, "control_counterweight": 45, "convergence_fem": 40,
                      "transit_mass": 40, "transit_departure": 35, "transit_pair": 25, "transit_speed": 22,
-                     "convergence_legendre": 15, "transit_upper": 15, "convergence": 10, "climber_position": 8}
+                     "convergence_legendre": 15, "transit_upper": 15, "convergence": 10, "climber_position": 8,
+                     "planar_convergence": 30, "planar_transit_time": 28, "planar_pair": 12, "planar_transit_mass": 10,
+                     "planar_station_mass": 10, "planar_counterweight": 10}
 METRICS_PRIORITY = 60
 
 

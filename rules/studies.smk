@@ -1,11 +1,14 @@
 # Stage 6, studies beyond the thesis (report/STUDIES.md), each under its study's preset (workflow/pipeline.yaml:
 # studies): moving climbers (thesis 5.2, issue 10) and oscillation control at the anchor and the counterweight
-# (Edwards' claim, issue 11). The runs come from simulate_case/extract_metrics.
+# (Edwards' claim, issue 11), the ribbon in the equatorial plane (issue 12). The runs come from
+# simulate_case/extract_metrics.
 
 TRANSIT_METRICS = metrics_of(TRANSIT_RUNS)
 CONTROL_METRICS = metrics_of(CONTROL_RUNS)
 TRANSIT_FIGURES = {name: f"figures/studies/transit_{name}.png" for name in ("timeline", "amplitude", "stress")}
 CONTROL_FIGURES = {name: f"figures/studies/control_{name}.png" for name in ("damping", "controlled")}
+PLANAR_METRICS = metrics_of(PLANAR_RUNS)
+PLANAR_FIGURES = {name: f"figures/studies/planar_{name}.png" for name in ("libration", "residual", "periods")}
 
 
 rule plot_transit:
@@ -56,6 +59,39 @@ rule plot_control:
         "../workflow/scripts/plot_control.py"
 
 
+rule compute_planar_modes:
+    input:
+        CONF,
+        f"conf/constants/{PLANAR['preset']}.yaml",
+        f"conf/case/{PLANAR_CASES[0]}.yaml",
+        code=SIM_CODE + ANALYSIS_CODE,
+    output:
+        convergence=report_study("data/studies/planar_modes_convergence.csv", f"planar ({PLANAR['preset']} preset)",
+                                 "mode convergence"),
+        periods=report_study("data/studies/planar_periods.csv", f"planar ({PLANAR['preset']} preset)",
+                             "periods against masses"),
+    log:
+        "logs/compute_planar_modes.log",
+    params:
+        overrides=[f"constants={PLANAR['preset']}", f"case={PLANAR_CASES[0]}", *OVERRIDES, *PLANAR["overrides"]],
+    script:
+        "../workflow/scripts/compute_planar_modes.py"
+
+
+rule plot_planar:
+    input:
+        metrics=PLANAR_METRICS,
+        periods=rules.compute_planar_modes.output.periods,
+        code=RENDERING_CODE,
+    output:
+        **{name: report_study(path, f"planar ({PLANAR['preset']} preset)", name)
+           for name, path in PLANAR_FIGURES.items()},
+    log:
+        "logs/plot_planar.log",
+    script:
+        "../workflow/scripts/plot_planar.py"
+
+
 rule make_studies_report:
     input:
         metrics=TRANSIT_METRICS,
@@ -65,6 +101,10 @@ rule make_studies_report:
         best=rules.compute_control_locus.output.best,
         delay=rules.compute_control_locus.output.delay,
         **CONTROL_FIGURES,
+        planar_metrics=PLANAR_METRICS,
+        planar_modes=rules.compute_planar_modes.output.convergence,
+        planar_period_table=rules.compute_planar_modes.output.periods,
+        **{f"planar_{name}": path for name, path in PLANAR_FIGURES.items()},
         code=ANALYSIS_CODE + RENDERING_CODE,
     output:
         report=report_study("report/STUDIES.md", "report", "STUDIES.md"),

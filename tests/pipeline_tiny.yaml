@@ -17,6 +17,12 @@ sweep_values:
   control_offset: [free, anchor, counterweight]
   control_counterweight: [free_cw-0.95, anchor_cw-0.95]
   control_transit: [free, counterweight]
+  planar_convergence: [2, 3]
+  planar_transit_time: [400.0, 800.0]
+  planar_transit_mass: [1000.0]
+  planar_pair: [0.0, 85.35]
+  planar_station_mass: [200.0]
+  planar_counterweight: [1.0]
 # the studies on short trips: 3000 km below the station (upper ribbon: 1000 km below the counterweight)
 studies:
   transit:
@@ -28,6 +34,11 @@ studies:
     cases: [control_offset, control_counterweight, control_transit]
     case_overrides:  # the transit case on a short trip
       control_transit: [climber.end_km=3000, sim.after_arrival_h=1]
+  planar:  # 3000 km climbs, 1 h after the arrival
+    preset: consistent
+    cases: [planar_convergence, planar_transit_time, planar_transit_mass, planar_pair, planar_station_mass,
+            planar_counterweight]
+    overrides: [climber.end_at=null, climber.end_km=3000, sim.after_arrival_h=1]
 analysis:
   convergence:
     fem_modes_elements: [100, 200]

@@ -22,6 +22,11 @@ studies:
     preset: consistent
     cases: [control_offset, control_counterweight, control_transit]
     overrides: []
+  planar:  # the ribbon in the plane (issue 12): convergence, libration of climbs (time, mass, phasing, masses)
+    preset: consistent
+    cases: [planar_convergence, planar_transit_time, planar_transit_mass, planar_pair, planar_station_mass,
+            planar_counterweight]
+    overrides: []
 # parameters of the analysis rules
 analysis:
   convergence:

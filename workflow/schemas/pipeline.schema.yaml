@@ -127,4 +127,34 @@ properties:
               type: array
               items: {type: string}
             default: {}
+      planar:
+        description: "the ribbon in the equatorial plane (issue 12): libration, Coriolis force of climbers"
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          preset:
+            type: string
+            pattern: "^[A-Za-z0-9_]+$"
+            default: consistent
+          cases:
+            description: planar cases (conf/case/<name>.yaml); the first one's ribbon gives the mode tables
+            type: array
+            items: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+            uniqueItems: true
+            minItems: 1
+            default: [planar_convergence, planar_transit_time, planar_transit_mass, planar_pair,
+                      planar_station_mass, planar_counterweight]
+          overrides:
+            description: Hydra overrides appended to the study's simulations (after the global ones)
+            type: array
+            items: {type: string}
+            default: []
+          case_overrides:
+            description: per case, Hydra overrides appended after the study's (e.g. a shorter trip for one case)
+            type: object
+            additionalProperties:
+              type: array
+              items: {type: string}
+            default: {}
 required: [presets, cases]

@@ -5,7 +5,8 @@ Inputs: ``metrics`` (the per-case run tables of the transit cases) and the figur
 opened from their ``path`` column for the settings the tables do not carry,
 :func:`sepipe.rendering.control_figures.with_run_settings`), ``locus``, ``best`` and ``delay`` (rule
 compute_control_locus: the closed-loop branches of each actuator, one row per actuator with its optimal gain,
-and the sensor-delay table) and the figures of rule plot_control (``damping``, ``controlled``). Figures are
+and the sensor-delay table) and the figures of rule plot_control (``damping``, ``controlled``); ``planar_metrics``, ``planar_modes``,
+``planar_period_table`` and the ``planar_*`` figures (rules compute_planar_modes, plot_planar). Figures are
 linked relative to the report's folder; the control section follows the transit section
 (``studies_report(..., extra_sections=...)``). The report is written atomically: an interrupted rule leaves the
 previous one, never half a file.
@@ -18,6 +19,7 @@ from sepipe.analysis.catalog import read_table, read_tables
 from sepipe.pipeline.files import atomic_output
 from sepipe.rendering.control_figures import with_run_settings
 from sepipe.rendering.report.control import control_markdown
+from sepipe.rendering.report.planar import planar_markdown
 from sepipe.rendering.report.transit import studies_report
 
 
@@ -40,7 +42,11 @@ def main(sm) -> None:
     control_figures = relative(sm.input, ("damping", "controlled"), out)
     section = control_section(sm.input.control_metrics, sm.input.locus, sm.input.best, sm.input.delay,
                               control_figures)
-    text = studies_report(cat, figures, extra_sections=[section])
+    planar_figures = {name: Path(os.path.relpath(getattr(sm.input, f"planar_{name}"), out.parent)).as_posix()
+                      for name in ("libration", "residual", "periods")}
+    planar = planar_markdown(read_tables(sm.input.planar_metrics), read_table(sm.input.planar_modes, "modes"),
+                             read_table(sm.input.planar_period_table, "periods"), planar_figures)
+    text = studies_report(cat, figures, extra_sections=[section, planar])
     with atomic_output(out) as tmp:
         tmp.write_text(text, encoding="utf-8")
     logging.info("%d transit runs of cases %s, control inputs %s, figures %s -> %s", len(cat),

@@ -46,6 +46,13 @@ class PlanarTransitSystem:
             raise ValueError("model.method: the planar transit needs an assumed-modes ribbon for now "
                              "(model.method=assumed_modes)")
         self.Minv = sla.cho_solve(sla.cho_factor(pm.base.M), np.eye(pm.base.n))
+        self._jet = rows.jet
+        if rows.family is not None:  # the compiled rows (equal to rows.jet to 1e-13, tests/test_transit_compiled)
+            from . import transit_kernels as tk
+
+            basis, N, first = rows.family
+            packed = tk.pack_rows(basis, N, first, (p.R + p.L01 * self.one) / p.R)
+            self._jet = lambda s, seg: tk.jet(float(s), int(seg), *packed, p.L01, p.L02)
 
     @property
     def compiled_path(self):
@@ -67,7 +74,7 @@ class PlanarTransitSystem:
         """Per climber: rows J (nb, k), positions r (3, k), r_S (3, k), velocities rdot (3, k), transport
         accelerations a_c (3, k), speeds s' (k,)."""
         s, v, acc = self.profile(t)
-        jets = [self.rows.jet(si, g) for si, g in zip(s, segs)]
+        jets = [self._jet(si, g) for si, g in zip(s, segs)]
         Jc = np.column_stack([jt[0] for jt in jets])
         dJ = np.column_stack([jt[1] for jt in jets])
         ddJ = np.column_stack([jt[2] for jt in jets])

@@ -156,6 +156,7 @@ def simulate_planar(cfg: DictConfig, build_model) -> xr.Dataset:
         H = np.array([system.angular_momentum(tt, q[:, j], qdot[:, j], segs[j]) for j, tt in enumerate(t)])
         F = np.array([system.anchor_force(tt, q[:, j], qdot[:, j], segs[j]) for j, tt in enumerate(t)])
         work = run.work.sum(axis=0)
+
     else:
         q0, v0 = initial_state(cfg, pm, eq.q)
         traj = integrate_free(pm, q0, v0, s.duration_h * HOUR, n_out, rtol=s.rtol, atol_m=s.atol_m,
