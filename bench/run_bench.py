@@ -88,6 +88,22 @@ def bench_transit() -> dict:
             "station_peak_m": float(np.abs(station @ ref.q).max())}
 
 
+def bench_planar() -> dict:
+    """Issue 12's target: a 10-day planar run with a 2 t ground-to-GEO climb at 200 km/h (case
+    planar_convergence) at the N the convergence study finds converged to 0.1 % on the libration (N = 6:
+    the peak changes by 0.03 % from 5 to 6 and 0.004 % from 6 to 7, report/STUDIES.md), the whole
+    sepipe.simulate (integration, modes, quasi-static states, residual), target <= 30 s; the libration's error
+    against N = 12."""
+    cfg = sepipe.compose(["case=planar_convergence", "model.n_modes=6"])
+    wall, ds = timed(lambda: sepipe.simulate(cfg), repeat=2)
+    ref = sepipe.simulate(sepipe.compose(["case=planar_convergence", "model.n_modes=12"]))
+    lib, lib_ref = ds["libration_station"].values, ref["libration_station"].values
+    return {"duration_days": float(ds["time"].values[-1]) / 24.0, "n_modes": 6, "wall_s": wall,
+            "integrator": ds.attrs["integrator"], "rhs_evaluations": int(ds.attrs["rhs_evaluations"]),
+            "libration_peak_deg": float(np.abs(lib).max()),
+            "libration_error_vs_n12_deg": float(np.abs(lib - lib_ref).max())}
+
+
 def bench_pipeline() -> dict:
     """Full `snakemake -j2` from clean in a temporary copy of the workflow."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -131,6 +147,7 @@ def main(argv=None) -> dict:
         "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
         "simulation_24h": [bench_simulation(n) for n in (5, 10, 20, 40)],
         "transit_ground_to_geo": bench_transit(),
+        "planar_10_days": bench_planar(),
         "modes": [bench_modes(o) for o in (["model.n_modes=5"], ["model.n_modes=40"],
                                            ["model.method=fem", "model.n_elements=500"],
                                            ["model.method=fem", "model.n_elements=3000"])],
