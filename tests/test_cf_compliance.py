@@ -108,3 +108,20 @@ def test_run_file_passes_cf_1_8(files, offline):
 def test_catalog_passes_cf_1_8(files, offline):
     failed, errors = cf_report(files["catalog"])
     assert sorted(failed) == [] and errors == {}
+
+
+@pytest.fixture(scope="module")
+def planar_run(tmp_path_factory):
+    """A short planar climb (model.dynamics=planar: libration, angular momentum, the labelled modes)."""
+    from sepipe.pipeline.runner import run_case
+
+    outdir = tmp_path_factory.mktemp("cf_planar")
+    [run] = run_case(["constants=consistent", "case=planar_transit_mass", "model.n_modes=2", "climber.end_at=null",
+                      "climber.end_km=500", "sim.after_arrival_h=0.5"], outdir, only=["mass_kg-1000"])
+    return run
+
+
+def test_planar_run_file_passes_cf_1_8(planar_run, offline):
+    failed, errors = cf_report(planar_run)
+    assert _unexpected(failed) == []
+    assert set(errors) <= ALLOWED_EXCEPTIONS, errors

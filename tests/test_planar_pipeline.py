@@ -19,6 +19,7 @@ def test_modes_longest_first_with_labels():
     ds = sepipe.modes(sepipe.compose(BASE + ["model.n_linear_modes=4"]))
     assert np.all(np.diff(ds.period.values) <= 0)
     labels = list(ds.mode_label.values)
+    assert list(ds.label.values) == labels  # the coordinate, for ds.period.to_series() and selection
     assert labels[0] == "pendulum" and labels[1] == "out_of_plane_pendulum"
     assert set(labels) <= {"pendulum", "lateral", "longitudinal", "out_of_plane_pendulum", "out_of_plane"}
     assert ds.period.values[0] == pytest.approx(170.7, rel=2e-3)  # the independent solver: 170.700 h

@@ -12,7 +12,7 @@ part, same names) and, in thesis units:
   lower and upper ribbon (absolute, not relative to the station);
 * ``angular_momentum_change`` (kg m^2/s) of ribbon and climbers about the Earth's axis (P5) and
   ``anchor_torque`` (N m) = R F_y, the torque the anchor exerts (P14): d/dt of the first is the second;
-* the planar modes: ``period`` (h), ``mode_label``, ``mode_plane``, ``kinetic_fraction`` (mode x component:
+* the planar modes: ``period`` (h), ``mode_label`` (also the coordinate ``label``), ``mode_plane``, ``kinetic_fraction`` (mode x component:
   radial, along_track, out_of_plane) and the shapes ``mode_shape_<component>_<lower|upper>`` (mode x xi);
 * with ``climber.motion=transit``: ``climber_position``, ``climber_speed``, ``climber_radius``, ``drive_force`` (N, along the
   ribbon), ``drive_power``, ``drive_work``, ``climber_angular_momentum`` (kg m^2/s, climber x time) and
@@ -71,6 +71,7 @@ def planar_modes_dataset(model, modes: planar_modes.PlanarModes) -> xr.Dataset:
     return xr.Dataset(data, coords={
         "mode": cf_coordinate("mode", np.arange(1, modes.period.size + 1),
                               {"long_name": "mode number, longest period first"}),
+        "label": ("mode", modes.label.astype(str), {"long_name": "character of the mode (= mode_label)"}),
         "component": ("component", list(COMPONENTS), {"long_name": "displacement component"}),
         "xi": cf_coordinate("xi", model.xi, {"units": "1", "long_name": "s / segment length"})})
 
