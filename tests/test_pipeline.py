@@ -131,13 +131,16 @@ def test_tables_and_figures_exist_with_expected_rows(dag):
     for name in ("area_tension", "counterweight_mass"):
         assert (work / "figures" / "design" / f"{name}.pdf").exists()
     catalog = pd.read_csv(work / "data" / "catalog.csv")
-    # presets x runs of the tiny sweeps, then the studies' runs: transit (1 + 1 + 1 + 2 + 2), control (3 + 2 + 2)
-    assert len(catalog) == 2 * (1 + 3 + 4 + 3 + 1 + 3 + 3 + 2) + 7 + 7
+    # presets x runs of the tiny sweeps, then the studies' runs: transit (1 + 1 + 1 + 2 + 2), control (3 + 2 + 2),
+    # planar (2 + 2 + 1 + 2 + 1 + 1)
+    assert len(catalog) == 2 * (1 + 3 + 4 + 3 + 1 + 3 + 3 + 2) + 7 + 7 + 9
     for name in ("transit_timeline", "transit_amplitude", "transit_stress", "control_damping",
-                 "control_controlled"):
+                 "control_controlled", "planar_libration", "planar_residual", "planar_periods"):
         assert (work / "figures" / "studies" / f"{name}.png").stat().st_size > 1000, name
     studies = (work / "report" / "STUDIES.md").read_text()
     assert "## Moving climbers" in studies and "Edwards" in studies
+    planar = studies[studies.index("## The ribbon in the equatorial plane"):]
+    assert "Not computed" not in planar  # every planar case, table and figure of the tiny DAG is there
 
 
 @pytest.mark.parametrize("preset", PRESETS)

@@ -17,6 +17,7 @@ from scipy.integrate import solve_ivp
 from . import transit_kernels as tk
 from .integrate import BACKENDS, Trajectory
 from .planar import PlanarModel
+from .transit_solve import interval_profiles
 
 
 def kernel_arrays(pm: PlanarModel, family=None) -> tuple:
@@ -91,11 +92,8 @@ class CyrkPlanar:
         self.name = f"CyRK {CyRK.__version__} DOP853 + numba {numba.__version__} planar RHS"
 
     def _args(self, segs, ta, tb):
-        prof = np.empty((self.system.m.size, 4))
-        for c, tr in enumerate(self.system.transits):  # constant acceleration inside the interval
-            s, v, _ = tr.state(ta)
-            prof[c] = ta, s, v, tr.state(0.5 * (ta + tb))[2]
-        return self.fixed + (np.asarray(segs, dtype=np.int64), prof) + self.packed
+        return self.fixed + (np.asarray(segs, dtype=np.int64), interval_profiles(self.system.transits, ta, tb)) \
+            + self.packed
 
     def solve(self, segs, ta, tb, y, t_eval, rtol, atol):
         from CyRK import pysolve_ivp

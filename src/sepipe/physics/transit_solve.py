@@ -51,6 +51,16 @@ def event_times(system: TransitSystem, duration_s: float) -> np.ndarray:
     return ts[(ts > 0.0) & (ts < duration_s)]
 
 
+def interval_profiles(transits, ta: float, tb: float) -> np.ndarray:
+    """(k, 4) rows (t_a, s_a, v_a, acc) of the climbers in the interval [ta, tb], where each moves with constant
+    acceleration (the interval ends at every breakpoint of its profile): the kernels' ``prof`` argument."""
+    prof = np.empty((len(transits), 4))
+    for c, tr in enumerate(transits):
+        s, v, _ = tr.state(ta)
+        prof[c] = ta, s, v, tr.state(0.5 * (ta + tb))[2]
+    return prof
+
+
 class _Scipy:
     """One interval with solve_ivp's DOP853 on the Python right-hand side; outputs per sample in Python."""
 
@@ -104,11 +114,8 @@ class _Cyrk:
         self.kernel = tk.rhs_inplace
 
     def _args(self, segs, ta, tb):
-        prof = np.empty((self.system.m.size, 4))
-        for c, tr in enumerate(self.system.transits):  # constant acceleration inside the interval
-            s, v, _ = tr.state(ta)
-            prof[c] = ta, s, v, tr.state(0.5 * (ta + tb))[2]
-        return self.fixed + (np.asarray(segs, dtype=np.int64), prof) + self.packed
+        return self.fixed + (np.asarray(segs, dtype=np.int64), interval_profiles(self.system.transits, ta, tb)) \
+            + self.packed
 
     def solve(self, segs, ta, tb, y, t_eval, rtol, atol):
         from CyRK import pysolve_ivp
