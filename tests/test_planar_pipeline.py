@@ -107,3 +107,20 @@ def test_heavy_climber_is_refused():
                                  "climber.end_km=3000", "climber.speed_km_h=500", "sim.after_arrival_h=1"])
     with pytest.raises(ValueError, match=r"climber\.mass_kg.*compression"):
         sepipe.simulate(cfg)
+
+
+def test_out_of_plane_swing():
+    """The station pushed 20 km north swings back with the 23.7 h out-of-plane pendulum: after a quarter
+    period (5.93 h) it is near the plane; the in-plane fields move only at second order (no linear coupling)."""
+    cfg = sepipe.compose(BASE + ["model.out_of_plane=true", "sim.initial=equilibrium",
+                                 "sim.initial_out_of_plane_km=20", "sim.duration_h=12", "sim.output_step_min=10"])
+    ds = sepipe.simulate(cfg)
+    z = ds.station_out_of_plane.values
+    assert z[0] == pytest.approx(20.0)
+    quarter = ds.attrs["out_of_plane_pendulum_period_h"] / 4
+    i = int(np.argmin(np.abs(ds.time.values - quarter)))
+    assert abs(z[i]) < 0.35 * z[0]  # the static-load shape also holds faster out-of-plane modes
+    # second order in z only: z0^2 / (X_s - R) = 11 m of radial motion, whose Coriolis force moves the station
+    # along-track by 8 m in 12 h (measured)
+    assert np.max(np.abs(ds.station_along_track.values)) < 0.05
+    assert ds.attrs["energy_balance_relative"] < 1e-6
