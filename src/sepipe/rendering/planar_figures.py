@@ -95,7 +95,10 @@ def plot_periods(periods: pd.DataFrame, path) -> Path:
         ax.set_yscale("log")
         ax.set_xlabel(xlabel)
         ax.grid(alpha=0.3, which="both")
-    axes[0].set_xscale("symlog", linthresh=50.0)
+    axes[0].set_xscale("symlog", linthresh=50.0)  # 0 t and 10000 t on one axis
+    station = periods.loc[periods["parameter"] == "station_mass_t", "value"]
+    if not station.empty:
+        axes[0].set_xlim(0.0, 1.5 * station.max())
     axes[0].set_ylabel("period (h)")
     axes[0].legend(fontsize=7)
     fig.suptitle("Planar periods against the station and counterweight masses")
