@@ -22,8 +22,13 @@ test: setup
 test-all: setup
 	$(PY) -m pytest -q
 
+# An interrupted reproduction resumes: Ctrl-C leaves jobs Snakemake marks incomplete, which --rerun-incomplete
+# redoes (instead of stopping with IncompleteFilesException); a hard kill also leaves the folder's lock, which
+# workflow/unlock_stale.py removes when no Snakemake runs here (tests/test_reproduce_resume.py).
+RESUME := --rerun-incomplete
 reproduce: setup
-	$(VENV)/bin/snakemake -j$(JOBS)
+	$(PY) workflow/unlock_stale.py $(VENV)/bin/snakemake
+	$(VENV)/bin/snakemake -j$(JOBS) $(RESUME)
 
 bench: setup
 	$(PY) bench/run_bench.py
