@@ -35,6 +35,13 @@ _missing += [f"studies: {p}, {c} (no conf/constants/{p}.yaml or conf/case/{c}.ya
 if _missing:
     raise WorkflowError(f"workflow/pipeline.yaml: {'; '.join(_missing)}")
 PY = sys.executable  # the interpreter for shell: rules, never a bare `python` from PATH
+# Snakemake sees a case's runs.csv, not its run files: a case whose run file was deleted, truncated or replaced
+# gets an outdated runs.csv here (mtime set to the epoch), so it is simulated again (issue 13, item 2).
+from sepipe.pipeline.files import outdated_run_lists
+
+for _runs in outdated_run_lists("data/runs"):
+    print(f"sepipe: {_runs.parent} has a missing or changed run file; the case will be simulated again",
+          file=sys.stderr)
 # Every sepipe.compose() of the jobs reads this workflow's conf/ (envvars: also passed on to cluster jobs).
 os.environ["SEPIPE_CONF_DIR"] = str(Path(workflow.basedir) / "conf")
 

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import os
 import re
-import shutil
 import signal
 import subprocess
 import sys
@@ -16,6 +15,7 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import copy_workflow, snakemake_command
 
 REPO = Path(__file__).resolve().parents[1]
 TARGET = "data/runs/thesis/baseline/runs.csv"
@@ -28,22 +28,10 @@ def _resume_flags() -> list[str]:
     return m.group(1).split()
 
 
-def _snakemake(work: Path, *args: str, **kw):
-    env = dict(os.environ, SEPIPE_CONF_DIR=str(work / "conf"))
-    cmd = [sys.executable, "-m", "snakemake", *args, "--configfile", "pipeline_tiny.yaml"]
-    return cmd, dict(cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kw)
-
-
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGKILL])
 def test_killed_reproduction_resumes(tmp_path, sig):
-    work = tmp_path / "wf"
-    work.mkdir()
-    shutil.copy2(REPO / "Snakefile", work / "Snakefile")
-    shutil.copy2(REPO / "tests" / "pipeline_tiny.yaml", work / "pipeline_tiny.yaml")
-    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "*.egg-info")
-    for folder in ("conf", "workflow", "rules", "src"):
-        shutil.copytree(REPO / folder, work / folder, ignore=ignore)
-    cmd, kw = _snakemake(work, "-j1", TARGET)
+    work = copy_workflow(tmp_path / "wf")
+    cmd, kw = snakemake_command(work, "-j1", TARGET)
     proc = subprocess.Popen(cmd, start_new_session=True, **kw)
     marker = work / ".snakemake" / "incomplete"
     deadline = time.monotonic() + 120
@@ -60,7 +48,7 @@ def test_killed_reproduction_resumes(tmp_path, sig):
                             capture_output=True, text=True)  # the Makefile's first step
     assert unlock.returncode == 0, unlock.stdout + unlock.stderr
 
-    cmd, kw = _snakemake(work, "-j1", *_resume_flags(), TARGET)
+    cmd, kw = snakemake_command(work, "-j1", *_resume_flags(), TARGET)
     resumed = subprocess.run(cmd, timeout=300, **kw)
     assert resumed.returncode == 0, resumed.stdout[-3000:]
     assert (work / TARGET).is_file()

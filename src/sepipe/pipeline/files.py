@@ -149,3 +149,27 @@ def write_netcdf(ds: xr.Dataset, path) -> Path:
     with atomic_output(path) as tmp, sigint_deferred():
         ds.to_netcdf(tmp, engine="netcdf4")
     return Path(path)
+
+
+def outdated_run_lists(folder) -> list[Path]:
+    """The ``runs.csv`` under ``folder`` (``data/runs/<preset>/<case>/``) whose run files are missing or no longer
+    have the size recorded when they were written (truncated, replaced), each set to the epoch's mtime, so that
+    Snakemake, which sees only ``runs.csv``, reruns the case (rules/common.smk calls this at every start).
+    A list without the ``bytes`` column (written before it existed) is checked for missing files only."""
+    import csv
+
+    marked = []
+    for runs in sorted(Path(folder).glob("*/*/runs.csv")):
+        try:
+            with runs.open(newline="") as fh:
+                rows = list(csv.DictReader(fh))
+        except OSError:
+            continue
+        for row in rows:
+            path = Path(row.get("path", ""))
+            size = row.get("bytes")
+            if not path.is_file() or (size not in (None, "") and path.stat().st_size != int(size)):
+                os.utime(runs, (0, 0))
+                marked.append(runs)
+                break
+    return marked

@@ -38,7 +38,8 @@ def run_case(overrides: list[str], outdir, only: list[str] | None = None, on_run
     """Run every sweep member of the case chosen by ``overrides`` into ``outdir/<label>.nc``.
 
     All members are composed and validated before the first simulation, so a bad value fails before any
-    file is written. Then ``outdir/runs.csv`` (label, path) lists exactly these runs; a file left over from
+    file is written. Then ``outdir/runs.csv`` (label, path, bytes: the file's size, which
+    :func:`sepipe.pipeline.files.outdated_run_lists` checks) lists exactly these runs; a file left over from
     an older sweep in the same folder is not in it. ``on_run(path, dataset)`` is called after each write
     (:func:`sepipe.analysis.catalog.catalog_case` uses it to extract metrics without re-reading the file).
     """
@@ -59,5 +60,6 @@ def run_case(overrides: list[str], outdir, only: list[str] | None = None, on_run
         if on_run is not None:
             on_run(paths[-1], ds)
     with atomic_output(outdir / "runs.csv") as tmp:
-        pd.DataFrame({"label": [m[0] for m in members], "path": [str(p) for p in paths]}).to_csv(tmp, index=False)
+        pd.DataFrame({"label": [m[0] for m in members], "path": [str(p) for p in paths],
+                      "bytes": [p.stat().st_size for p in paths]}).to_csv(tmp, index=False)
     return paths
