@@ -284,9 +284,8 @@ def simulate(system: ActuatorSystem, x0, t_eval, rtol: float = 1e-9, atol=1e-4, 
         X, calls, name, ok = sol.y, int(sol.nfev), "scipy DOP853", sol.status == 0
     else:
         import CyRK
-        from CyRK import pysolve_ivp
 
-        from . import actuator_kernels
+        from . import actuator_kernels, cyrk_c
 
         m, c, fb = system.model, np.ascontiguousarray, system.fb
         Minv = sla.cho_solve(system.cho, np.eye(system.n + 1))
@@ -294,8 +293,8 @@ def simulate(system: ActuatorSystem, x0, t_eval, rtol: float = 1e-9, atol=1e-4, 
                         STROKE_ZONE * fb.max_stroke_m, system.lags / fb.delay_s if system.lags else 0.0])
         args = (c(m.r0), c(m.J), c(m.w), c(system.shift), c(m.K), c(m.g_el), c(Minv), c(system.alpha),
                 system.om2, system.mu, law, system.lags)
-        res = pysolve_ivp(actuator_kernels.rhs_inplace, (float(t_eval[0]), float(t_eval[-1])), y0,
-                          method="DOP853", t_eval=t_eval, args=args, rtol=rtol, atol=atol, pass_dy_as_arg=True)
+        res = cyrk_c.solve(actuator_kernels.rhs_c, (t_eval[0], t_eval[-1]), y0, t_eval,
+                           cyrk_c.pack(y0.size, *args), rtol, atol)
         X, ok = res.y, res.success
         calls, name = int(12 * res.steps_taken), f"CyRK {CyRK.__version__} DOP853 + numba RHS"
     if not (ok and X.shape == (y0.size, t_eval.size) and np.all(np.isfinite(X))):

@@ -2,12 +2,15 @@
 
 The same equations as :meth:`sepipe.physics.actuator.ActuatorSystem.rhs` with M_b^-1 precomputed: state
 y = (q, b, qdot, bdot, z_1..z_k, W) (m, m/s, N, J); ``shift`` the points b moves (AC1); ``law`` =
-(F_0, kappa, C, max rate, max stroke, stroke zone, k / tau) of eqs. (AC4-AC11). SI units.
+(F_0, kappa, C, max rate, max stroke, stroke zone, k / tau) of eqs. (AC4-AC11). SI units. :func:`rhs_c` is the
+kernel as a C callback (:mod:`sepipe.physics.cyrk_c`).
 """
 from __future__ import annotations
 
 import numba
 import numpy as np
+
+from . import cyrk_c
 
 
 @numba.njit(cache=True)
@@ -39,3 +42,23 @@ def rhs_inplace(dy, t, y, r0, J, w, shift, K, g_el, Minv, alpha, om2, mu, law, l
         prev = Ta if i == 0 else y[2 * n1 + i - 1]
         dy[2 * n1 + i] = law[6] * (prev - y[2 * n1 + i])
     dy[2 * n1 + lags] = F * bdot
+
+
+@cyrk_c.cfunc
+def rhs_c(dy_ptr, t, y_ptr, args_ptr):
+    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.cyrk_c.solve`; arguments packed by
+    :func:`sepipe.physics.cyrk_c.pack` in its order (r0, J, w, shift, K, g_el, Minv, alpha, om2, mu, law, lags)."""
+    dy, y, a = cyrk_c.views(dy_ptr, y_ptr, args_ptr)
+    r0, o = cyrk_c.vec(a, 2)
+    J, o = cyrk_c.mat(a, o)
+    w, o = cyrk_c.vec(a, o)
+    shift, o = cyrk_c.vec(a, o)
+    K, o = cyrk_c.mat(a, o)
+    g_el, o = cyrk_c.vec(a, o)
+    Minv, o = cyrk_c.mat(a, o)
+    alpha, o = cyrk_c.vec(a, o)
+    om2, o = cyrk_c.scalar(a, o)
+    mu, o = cyrk_c.scalar(a, o)
+    law, o = cyrk_c.vec(a, o)
+    lags, o = cyrk_c.scalar(a, o)
+    rhs_inplace(dy, t, y, r0, J, w, shift, K, g_el, Minv, alpha, om2, mu, law, int(lags))

@@ -112,14 +112,13 @@ def _compiled_args(model: Model):
 
 
 def _integrate_cyrk(model: Model, y0, duration_s, t_eval, rtol, atol) -> Trajectory:
-    """CyRK's DOP853 (Cython) with the cached numba kernel; CyRK samples ``t_eval`` from its dense output."""
-    from CyRK import pysolve_ivp
-
-    from .kernels import rhs_inplace
+    """CyRK's DOP853 (C++) with the cached numba kernel as a C callback (:mod:`.cyrk_c`, the same solution as
+    ``CyRK.pysolve_ivp`` without a Python call per evaluation); CyRK samples ``t_eval`` from its dense output."""
+    from . import cyrk_c
+    from .kernels import rhs_c
 
     n = model.n
-    res = pysolve_ivp(rhs_inplace, (0.0, float(duration_s)), y0, method="DOP853", t_eval=t_eval,
-                      args=_compiled_args(model), rtol=rtol, atol=atol, pass_dy_as_arg=True)
+    res = cyrk_c.solve(rhs_c, (0.0, duration_s), y0, t_eval, cyrk_c.pack(2 * n, *_compiled_args(model)), rtol, atol)
     if not res.success or res.y.shape != (2 * n, t_eval.size) or not np.all(np.isfinite(res.y)):
         raise RuntimeError(f"integration failed (cyrk DOP853, rtol={rtol:g}): {res.message}")
     # Estimate: DOP853 takes 12 stage evaluations per accepted step; rejected steps and the 3 extra stages of

@@ -2,11 +2,14 @@
 
 Same equations as :func:`sepipe.physics.integrate.make_rhs`: qddot = (M^-1 J^T) f(r) - M^-1 g - (M^-1 K) q with
 f = w (Omega^2 r - mu / r^2), r = r0 + J q (SI units). The kernel takes no function arguments, so numba
-caches it between processes (first compile a few seconds, later loads about 0.4 s).
+caches it between processes (first compile a few seconds, later loads about 0.4 s). :func:`rhs_c` is the same
+kernel as a C callback (:mod:`sepipe.physics.cyrk_c`), which the integration uses.
 """
 from __future__ import annotations
 
 import numba
+
+from . import cyrk_c
 
 
 @numba.njit(cache=True)
@@ -18,3 +21,19 @@ def rhs_inplace(dy, t, y, r0, J, w, A, b, C, om2, mu):
     f = w * (om2 * r - mu / (r * r))
     dy[:n] = y[n:]
     dy[n:] = A @ f - b - C @ q
+
+
+@cyrk_c.cfunc
+def rhs_c(dy_ptr, t, y_ptr, args_ptr):
+    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.cyrk_c.solve`; arguments packed by
+    :func:`sepipe.physics.cyrk_c.pack` in the order r0, J, w, A, b, C, Omega^2, mu."""
+    dy, y, a = cyrk_c.views(dy_ptr, y_ptr, args_ptr)
+    r0, o = cyrk_c.vec(a, 2)
+    J, o = cyrk_c.mat(a, o)
+    w, o = cyrk_c.vec(a, o)
+    A, o = cyrk_c.mat(a, o)
+    b, o = cyrk_c.vec(a, o)
+    C, o = cyrk_c.mat(a, o)
+    om2, o = cyrk_c.scalar(a, o)
+    mu, o = cyrk_c.scalar(a, o)
+    rhs_inplace(dy, t, y, r0, J, w, A, b, C, om2, mu)

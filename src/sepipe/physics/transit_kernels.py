@@ -7,12 +7,15 @@ inside the kernel from a packed description (:func:`pack_rows`): per segment, ei
 x = 2 eta - 1) with the optional log-radius map eta(xi) of ``legendre_log``. Within one integration interval
 every climber moves with constant acceleration (the interval ends at every breakpoint of its profile), so its
 motion is passed as (t_a, s_a, v_a, acc): s(t) = s_a + v_a (t - t_a) + acc (t - t_a)^2 / 2. SI units.
+:func:`rhs_c` and :func:`controlled_rhs_c` are the kernels as C callbacks (:mod:`sepipe.physics.cyrk_c`).
 """
 from __future__ import annotations
 
 import numba
 import numpy as np
 from numpy.polynomial import legendre as npleg
+
+from . import cyrk_c
 
 SINE, LEGENDRE = 0, 1
 
@@ -217,3 +220,47 @@ def outputs(ts, Y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef,
                  coef, end, geo, qdd, F, P, rc, rdot)
         out[0, :, i], out[1, :, i], out[2, :, i], out[3, :, i] = F, P, rc, rdot
     return out
+
+
+@numba.njit(cache=True)
+def unpack(a):
+    """The arguments of :func:`rhs_inplace` after (dy, t, y) from their :func:`sepipe.physics.cyrk_c.pack`-ed
+    array, and the offset of what follows them (the extra arguments of :func:`controlled_rhs_inplace`)."""
+    r0, o = cyrk_c.vec(a, 2)
+    J, o = cyrk_c.mat(a, o)
+    w, o = cyrk_c.vec(a, o)
+    A, o = cyrk_c.mat(a, o)
+    b, o = cyrk_c.vec(a, o)
+    C, o = cyrk_c.mat(a, o)
+    Minv, o = cyrk_c.mat(a, o)
+    m, o = cyrk_c.vec(a, o)
+    seg, o = cyrk_c.ints(a, o)
+    prof, o = cyrk_c.mat(a, o)
+    kind, o = cyrk_c.ints(a, o)
+    beta, o = cyrk_c.vec(a, o)
+    wav, o = cyrk_c.mat(a, o)
+    coef, o = cyrk_c.arr4(a, o)
+    end, o = cyrk_c.vec(a, o)
+    geo, o = cyrk_c.vec(a, o)
+    return (r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo), o
+
+
+@cyrk_c.cfunc
+def rhs_c(dy_ptr, t, y_ptr, args_ptr):
+    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.cyrk_c.solve` (arguments: :func:`unpack`)."""
+    dy, y, a = cyrk_c.views(dy_ptr, y_ptr, args_ptr)
+    args, _ = unpack(a)
+    rhs_inplace(dy, t, y, *args)
+
+
+@cyrk_c.cfunc
+def controlled_rhs_c(dy_ptr, t, y_ptr, args_ptr):
+    """:func:`controlled_rhs_inplace` as a C callback: :func:`unpack`'s arguments, then on_b, law, ref_s,
+    ref_dT."""
+    dy, y, a = cyrk_c.views(dy_ptr, y_ptr, args_ptr)
+    args, o = unpack(a)
+    on_b, o = cyrk_c.scalar(a, o)
+    law, o = cyrk_c.vec(a, o)
+    ref_s, o = cyrk_c.mat(a, o)
+    ref_dT, o = cyrk_c.mat(a, o)
+    controlled_rhs_inplace(dy, t, y, *args, on_b, law, ref_s, ref_dT)

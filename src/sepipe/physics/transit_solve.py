@@ -83,7 +83,8 @@ class _Scipy:
 
 
 class _Cyrk:
-    """One interval with CyRK's DOP853 on the compiled kernel (assumed modes: dense M, packed rows)."""
+    """One interval with CyRK's DOP853 on the compiled kernel (assumed modes: dense M, packed rows), called as a
+    C callback (:mod:`sepipe.physics.cyrk_c`: the solution of ``pysolve_ivp`` without Python per call)."""
 
     def __init__(self, system: TransitSystem, family=None, extra: tuple = ()):
         import CyRK
@@ -103,7 +104,7 @@ class _Cyrk:
         self.packed = tk.pack_rows(basis, N, first, ratio) + (
             np.array([p.L01, p.L02, p.R, system.one, system.om2, system.mu]),) + tuple(extra)
         self.name = f"CyRK {CyRK.__version__} DOP853 + numba {numba.__version__} RHS"
-        self.kernel = tk.rhs_inplace
+        self.kernel = tk.rhs_c  # rhs_inplace as a C callback (cyrk_c)
 
     def _args(self, segs, ta, tb):
         prof = np.empty((self.system.m.size, 4))
@@ -113,11 +114,9 @@ class _Cyrk:
         return self.fixed + (np.asarray(segs, dtype=np.int64), prof) + self.packed
 
     def solve(self, segs, ta, tb, y, t_eval, rtol, atol):
-        from CyRK import pysolve_ivp
-
-        res = pysolve_ivp(self.kernel, (float(ta), float(tb)), np.ascontiguousarray(y), method="DOP853",
-                          t_eval=t_eval, args=self._args(segs, ta, tb), rtol=rtol, atol=atol,
-                          pass_dy_as_arg=True)
+        cyrk_c = self.tk.cyrk_c
+        res = cyrk_c.solve(self.kernel, (ta, tb), y, t_eval, cyrk_c.pack(y.size, *self._args(segs, ta, tb)),
+                           rtol, atol)
         ok = res.success and res.y.shape == (y.size, t_eval.size)
         # CyRK counts steps: DOP853 takes 12 stage evaluations per accepted step (a lower bound)
         return (res.y if ok else None), int(12 * res.steps_taken), res.message
@@ -132,7 +131,7 @@ class _CyrkControlled(_Cyrk):
 
     def __init__(self, system):
         super().__init__(system, system.compiled_family, system.kernel_args())
-        self.kernel = self.tk.controlled_rhs_inplace
+        self.kernel = self.tk.controlled_rhs_c
 
     def outputs(self, segs, ta, tb, ts, Y):
         return _Scipy(self.system).outputs(segs, ta, tb, ts, Y)
