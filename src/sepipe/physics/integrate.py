@@ -40,11 +40,17 @@ def make_rhs(model: Model, loads: tuple[Load, ...] = ()):
     if model.sparse:
         lu = spla.splu(model.M.tocsc())
         solve = lu.solve
-        JT, K, g = J.T.tocsr(), model.K.tocsr(), model.g_el
+        from .kernels import csr_matvec
+
+        def matvec(A):  # x -> A @ x, the sums of scipy's CSR product (compiled, no scipy.sparse dispatch)
+            A = A.tocsr()
+            return lambda x: csr_matvec(A.indptr, A.indices, A.data, x)
+
+        Jx, JTx, Kx, g = matvec(J), matvec(J.T.tocsr()), matvec(model.K), model.g_el
 
         def accel(t, q):
-            r = r0 + J @ q
-            Q = JT @ (w * (om2 * r - mu / r**2)) - g - K @ q
+            r = r0 + Jx(q)
+            Q = JTx(w * (om2 * r - mu / r**2)) - g - Kx(q)
             for load in loads:
                 Q = Q + load(t, q)
             return solve(Q)

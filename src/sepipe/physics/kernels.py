@@ -3,11 +3,13 @@
 Same equations as :func:`sepipe.physics.integrate.make_rhs`: qddot = (M^-1 J^T) f(r) - M^-1 g - (M^-1 K) q with
 f = w (Omega^2 r - mu / r^2), r = r0 + J q (SI units). The kernel takes no function arguments, so numba
 caches it between processes (first compile a few seconds, later loads about 0.4 s). :func:`rhs_c` is the same
-kernel as a C callback (:mod:`sepipe.physics.cyrk_c`), which the integration uses.
+kernel as a C callback (:mod:`sepipe.physics.cyrk_c`), which the integration uses. :func:`csr_matvec` is the
+sparse (FEM) right-hand side's matrix-vector product.
 """
 from __future__ import annotations
 
 import numba
+import numpy as np
 
 from . import cyrk_c
 
@@ -37,3 +39,17 @@ def rhs_c(dy_ptr, t, y_ptr, args_ptr):
     om2, o = cyrk_c.scalar(a, o)
     mu, o = cyrk_c.scalar(a, o)
     rhs_inplace(dy, t, y, r0, J, w, A, b, C, om2, mu)
+
+
+@numba.njit(cache=True)
+def csr_matvec(indptr, indices, data, x):
+    """A @ x for a CSR matrix A (indptr, indices, data) and a vector x: scipy's ``csr_matvec`` loop (row by row, in
+    storage order, from 0.0), so the same sums bit for bit, without scipy.sparse's Python dispatch per product."""
+    n_row = indptr.size - 1
+    y = np.zeros(n_row)
+    for i in range(n_row):
+        s = 0.0
+        for jj in range(indptr[i], indptr[i + 1]):
+            s += data[jj] * x[indices[jj]]
+        y[i] = s
+    return y
