@@ -16,7 +16,6 @@ import yaml
 
 from ..pipeline.files import atomic_output
 from ..pipeline.provenance import provenance
-from ..pipeline.runner import run_case
 from .metrics import run_metrics
 from .control_metrics import control_metrics
 from .transit_metrics import transit_metrics
@@ -157,6 +156,8 @@ def collect(folder, output=None) -> pd.DataFrame:
 
 def catalog_case(overrides: list[str], outdir, only: list[str] | None = None) -> list[Path]:
     """:func:`~sepipe.pipeline.runner.run_case`, then ``outdir/catalog.csv`` and ``catalog.nc`` of its runs."""
+    from ..pipeline.runner import run_case  # here, not at the top: the metric and catalog jobs never simulate
+
     rows = []
     paths = run_case(overrides, outdir, only=only, on_run=lambda path, ds: rows.append(row(path, ds)))
     write(pd.DataFrame(rows), Path(outdir) / "catalog.csv", f"sepipe run catalog of {outdir}")
