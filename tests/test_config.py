@@ -73,3 +73,34 @@ def test_conf_dir_is_the_repository_conf():
 def test_a_geo_radius_below_the_surface_names_the_constant():
     with pytest.raises(ValueError, match=r"^constants.geo_radius_km"):
         sepipe.compose(["constants.geo_radius_km=5000"])
+
+
+@pytest.mark.parametrize("case", ["station_mass", "control_offset", "transit_pair"])
+def test_sweep_members_compose_as_hydra_composes_them(case):
+    """compose() applies key=value overrides to a cached composition of the group choices: the same config
+    (resolved and unresolved YAML, struct flag) as Hydra's composition of all the overrides."""
+    from omegaconf import OmegaConf
+
+    from sepipe.pipeline import compose as C
+    from sepipe.pipeline.validation import validate
+
+    base = ["constants=thesis", f"case={case}"]
+    for _, extra in sweep_members(C.compose(base)):
+        fast = C.compose(base + extra + ["station.mass_t=75"])
+        full = C._hydra("config", tuple(base + extra + ["station.mass_t=75"]))
+        validate(full)
+        assert OmegaConf.to_yaml(fast) == OmegaConf.to_yaml(full)
+        assert C.to_yaml(fast) == C.to_yaml(full) and OmegaConf.is_struct(fast) == OmegaConf.is_struct(full)
+
+
+def test_compose_sees_an_edited_conf_file(tmp_path, monkeypatch):
+    """The cached composition of the group choices is keyed by the conf/ files' state: an edit is seen."""
+    import shutil
+
+    shutil.copytree(conf_dir(), tmp_path / "conf")
+    monkeypatch.setenv("SEPIPE_CONF_DIR", str(tmp_path / "conf"))
+    before = sepipe.compose(["case=station_mass", "model.n_modes=6"])
+    case = tmp_path / "conf" / "case" / "station_mass.yaml"
+    case.write_text(case.read_text().replace("title:", "title: edited", 1))
+    after = sepipe.compose(["case=station_mass", "model.n_modes=6"])
+    assert after.title.startswith("edited") and not before.title.startswith("edited")

@@ -1,8 +1,11 @@
 """Compose a case from ``conf/`` with Hydra overrides, validate it, and fingerprint it (YAML, hash)."""
 from __future__ import annotations
 
+import copy
+import functools
 import hashlib
 import os
+import re
 from pathlib import Path
 
 from hydra import compose as _hydra_compose
@@ -85,15 +88,61 @@ def compose(overrides: list[str] | None = None, config_name: str = "config") -> 
     bad = [o for o in overrides if not isinstance(o, str)]
     if bad:
         raise TypeError(f"compose: every override is a string key=value, e.g. 'station.mass_t=50' (got {bad[0]!r})")
-    try:
-        with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
-            cfg = _hydra_compose(config_name=config_name, overrides=overrides)
-    except (HydraException, OmegaConfBaseException) as exc:
-        raise ConfigError(explain(exc)) from exc
+    cfg = _with_values(overrides, config_name)
+    if cfg is None:  # anything but group choices and plain key=value overrides: Hydra composes all of it
+        try:
+            cfg = _hydra(config_name, tuple(overrides))
+        except (HydraException, OmegaConfBaseException) as exc:
+            raise ConfigError(explain(exc)) from exc
     try:
         validate(cfg)
     except OmegaConfBaseException as exc:  # e.g. a section deleted with ~station
         raise ConfigError(explain(exc)) from exc
+    return cfg
+
+
+def _hydra(config_name: str, overrides: tuple[str, ...]) -> DictConfig:
+    """Hydra's composition of ``conf/<config_name>.yaml`` with ``overrides`` (not validated)."""
+    with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
+        return _hydra_compose(config_name=config_name, overrides=list(overrides))
+
+
+@functools.lru_cache(maxsize=64)
+def _groups_only(config_name: str, groups: tuple[str, ...], conf_stamp: tuple) -> DictConfig:
+    """:func:`_hydra` with only the group choices, cached per state of the conf/ files (``conf_stamp``)."""
+    return _hydra(config_name, groups)
+
+
+_PLAIN_VALUE = re.compile(r"[A-Za-z_][\w.]*=")  # key.path=value: no +, ~, @package, not a group choice
+
+
+def _with_values(overrides: list[str], config_name: str) -> DictConfig | None:
+    """The composition of ``overrides`` from a cached composition of their group choices (``case=...``,
+    ``constants=...``) with their ``key=value`` overrides applied as Hydra applies them, in order, after the
+    defaults: the same config as :func:`_hydra` (a sweep composes each member with the same group choices;
+    Hydra's composition takes 0.15-0.3 s, the overrides about 1 ms). None (compose with Hydra) if an override is
+    anything else or Hydra refuses one, so that its own error is raised."""
+    from hydra._internal.config_loader_impl import ConfigLoaderImpl
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    conf = conf_dir()
+    groups = {p.name for p in conf.iterdir() if p.is_dir()} | {"hydra"}
+    choices, values = [], []
+    for o in overrides:
+        if not _PLAIN_VALUE.match(o):
+            return None
+        (choices if o.split("=", 1)[0].split(".", 1)[0] in groups else values).append(o)
+    if any("." in o.split("=", 1)[0] for o in choices):
+        return None
+    stamp = tuple(sorted((str(p), p.stat().st_mtime_ns, p.stat().st_size) for p in conf.rglob("*.yaml")))
+    try:
+        parsed = OverridesParser.create().parse_overrides(values)
+        if any(o.is_sweep_override() for o in parsed):
+            return None
+        cfg = copy.deepcopy(_groups_only(config_name, tuple(choices), stamp))
+        ConfigLoaderImpl._apply_overrides_to_config(parsed, cfg)
+    except (HydraException, OmegaConfBaseException):
+        return None
     return cfg
 
 
