@@ -7,7 +7,7 @@
 # job-seconds on the 2-core machine (docs/performance.md), so that the long ones start early and the last minute
 # of a reproduction holds only short ones; the metric extractions come first once ready, since the tables,
 # figures and reports wait for them. Cases not listed: 4 (a few one-minute runs).
-SIMULATE_PRIORITY = {"control_offset": 50, "control_counterweight": 45, "convergence_fem": 40,
+SIMULATE_PRIORITY = {"control_transit": 50, "control_offset": 50, "control_counterweight": 45, "convergence_fem": 40,
                      "transit_mass": 40, "transit_departure": 35, "transit_pair": 25, "transit_speed": 22,
                      "convergence_legendre": 15, "transit_upper": 15, "convergence": 10, "climber_position": 8}
 METRICS_PRIORITY = 60
