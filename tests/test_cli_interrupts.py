@@ -111,7 +111,7 @@ def assert_clean_end(proc, err, elapsed, code, tmp_path, worker=None):
 def test_interrupt_during_the_compiled_integration(tmp_path, sig, code):
     proc, _ = start(tmp_path, LONG_INTEGRATION)
     worker = wait_for(lambda: next((c for c in children(proc.pid) if in_cyrk(c)), None), proc)
-    time.sleep(1.0)  # past the kernel's cache load: inside pysolve_ivp, which holds the GIL
+    time.sleep(1.0)  # past the kernel's cache load: inside CyRK's solver (one C call)
     assert proc.poll() is None and not list(tmp_path.glob(".*.tmp"))  # still integrating, nothing written yet
     elapsed, err = interrupt(proc, sig)
     assert_clean_end(proc, err, elapsed, code, tmp_path, worker)

@@ -328,19 +328,19 @@ def test_reported_solver_failure_raises(monkeypatch, mode):
 
 @pytest.mark.parametrize("mode", ["status", "nan"])
 def test_reported_cyrk_failure_raises(monkeypatch, mode):
-    import CyRK
+    from sepipe.physics import cyrk_c
 
-    real = CyRK.pysolve_ivp
+    real = cyrk_c.solve
 
     class Res:
         def __init__(self, r):
-            self.t, self.y, self.message = r.t, np.array(r.y), "forced failure"
+            self.y, self.message = np.array(r.y), "forced failure"
             self.steps_taken = r.steps_taken
             self.success = mode != "status"
             if mode == "nan":
                 self.y[0, -1] = np.nan
 
-    monkeypatch.setattr(CyRK, "pysolve_ivp", lambda *a, **k: Res(real(*a, **k)))
+    monkeypatch.setattr(cyrk_c, "solve", lambda *a, **k: Res(real(*a, **k)))
     with pytest.raises(RuntimeError, match="integration failed"):
         sepipe.simulate(sepipe.compose(["sim.duration_h=1", "sim.backend=cyrk"]))
 
