@@ -40,11 +40,17 @@ def make_rhs(model: Model, loads: tuple[Load, ...] = ()):
     if model.sparse:
         lu = spla.splu(model.M.tocsc())
         solve = lu.solve
-        JT, K, g = J.T.tocsr(), model.K.tocsr(), model.g_el
+        from .kernels import csr_matvec
+
+        def matvec(A):  # x -> A @ x, the sums of scipy's CSR product (compiled, no scipy.sparse dispatch)
+            A = A.tocsr()
+            return lambda x: csr_matvec(A.indptr, A.indices, A.data, x)
+
+        Jx, JTx, Kx, g = matvec(J), matvec(J.T.tocsr()), matvec(model.K), model.g_el
 
         def accel(t, q):
-            r = r0 + J @ q
-            Q = JT @ (w * (om2 * r - mu / r**2)) - g - K @ q
+            r = r0 + Jx(q)
+            Q = JTx(w * (om2 * r - mu / r**2)) - g - Kx(q)
             for load in loads:
                 Q = Q + load(t, q)
             return solve(Q)
@@ -112,14 +118,13 @@ def _compiled_args(model: Model):
 
 
 def _integrate_cyrk(model: Model, y0, duration_s, t_eval, rtol, atol) -> Trajectory:
-    """CyRK's DOP853 (Cython) with the cached numba kernel; CyRK samples ``t_eval`` from its dense output."""
-    from CyRK import pysolve_ivp
-
-    from .kernels import rhs_inplace
+    """CyRK's DOP853 (C++) with the cached numba kernel as a C callback (:mod:`.cyrk_c`, the same solution as
+    ``CyRK.pysolve_ivp`` without a Python call per evaluation); CyRK samples ``t_eval`` from its dense output."""
+    from . import cyrk_c
+    from .kernels import rhs_c
 
     n = model.n
-    res = pysolve_ivp(rhs_inplace, (0.0, float(duration_s)), y0, method="DOP853", t_eval=t_eval,
-                      args=_compiled_args(model), rtol=rtol, atol=atol, pass_dy_as_arg=True)
+    res = cyrk_c.solve(rhs_c, (0.0, duration_s), y0, t_eval, cyrk_c.pack(2 * n, *_compiled_args(model)), rtol, atol)
     if not res.success or res.y.shape != (2 * n, t_eval.size) or not np.all(np.isfinite(res.y)):
         raise RuntimeError(f"integration failed (cyrk DOP853, rtol={rtol:g}): {res.message}")
     # Estimate: DOP853 takes 12 stage evaluations per accepted step; rejected steps and the 3 extra stages of
