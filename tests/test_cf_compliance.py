@@ -111,6 +111,24 @@ def test_catalog_passes_cf_1_8(files, offline):
 
 
 @pytest.fixture(scope="module")
+def transit_run(tmp_path_factory):
+    """A short longitudinal climb (climber, stress_time and s coordinates, the stress field)."""
+    from sepipe.pipeline.runner import run_case
+
+    outdir = tmp_path_factory.mktemp("cf_transit")
+    [run] = run_case(["constants=thesis", "case=transit_mass", "model.n_modes=2", "climber.end_at=null",
+                      "climber.start_at=null", "climber.start_km=31617", "climber.end_km=32117",
+                      "sim.after_arrival_h=0.5"], outdir, only=["mass_kg-1000"])
+    return run
+
+
+def test_transit_run_file_passes_cf_1_8(transit_run, offline):
+    failed, errors = cf_report(transit_run)
+    assert _unexpected(failed) == []
+    assert set(errors) <= ALLOWED_EXCEPTIONS, errors
+
+
+@pytest.fixture(scope="module")
 def planar_run(tmp_path_factory):
     """A short planar climb (model.dynamics=planar: libration, angular momentum, the labelled modes)."""
     from sepipe.pipeline.runner import run_case

@@ -32,7 +32,7 @@ from ..physics import climbers, controlled_transit, fem, transit_solve, transit_
 from ..physics.integrate import Trajectory
 from ..physics.params import HOUR, KM
 from ..physics.statics import solve_equilibrium
-from .dataset import _var, run_dataset
+from .dataset import _var, cf_coordinate, run_dataset
 from .parameters import to_params
 from . import control_run
 from .schema import Actuator, Basis, Initial, Method
@@ -98,10 +98,12 @@ def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
     })
     if controlled:
         ds = _add_actuator(ds, moving, act, optimal, run, model.probes["station"] @ q_qs)
-    ds = ds.assign_coords(
-        stress_time=("stress_time", run.t[samples] / HOUR, {"units": "h", "long_name": "stress snapshot time"}),
-        s=("s", s_grid / KM, {"units": "km", "long_name": "unstretched coordinate from the ground"}))
-    ds = ds.assign_coords(climber=("climber", np.arange(1, len(moves) + 1), {"long_name": "climber number"}))
+    ds = ds.assign_coords(  # CF: no _FillValue on coordinates, int32 integers (dataset.cf_coordinate)
+        stress_time=cf_coordinate("stress_time", run.t[samples] / HOUR, {"units": "h",
+                                                                          "long_name": "stress snapshot time"}),
+        s=cf_coordinate("s", s_grid / KM, {"units": "km", "long_name": "unstretched coordinate from the ground"}))
+    ds = ds.assign_coords(climber=cf_coordinate("climber", np.arange(1, len(moves) + 1),
+                                                {"long_name": "climber number"}))
     exceeded = bool(top > (1.0 + s.stress_margin) * design)
     slack = bool(bottom <= 0.0)
     balance = float(np.max(np.abs(energy - work)) / max(np.max(np.abs(work)), 1.0))
