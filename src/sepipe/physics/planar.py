@@ -202,11 +202,5 @@ class PlanarModel:
         r = self.positions(q)
         A = -m.w * self.body_accelerations(r)  # every point feels gravity
         v, a = self.velocities(qdot), self.velocities(qddot)
-        A[:, sel] += m.w[sel] * (a[:, sel] + 2.0 * p.Omega * np.array([-v[1], v[0], 0.0 * v[0]])[:, sel])
+        A[:, sel] += m.w[sel] * (a[:, sel] + 2.0 * p.Omega * np.array([-v[1], v[0], np.zeros_like(v[0])])[:, sel])
         return A.sum(axis=1)
-
-    def probe(self, name: str, q) -> np.ndarray:
-        """Displacement (3,) of the longitudinal probe ``name`` (station, counterweight, ...) (m)."""
-        row = self.base.probes[name]
-        out = [row @ f for f in self.split(q)]
-        return np.array(out + [0.0] * (3 - len(out)))

@@ -17,7 +17,7 @@ from scipy.integrate import solve_ivp
 from . import transit_kernels as tk
 from .integrate import BACKENDS, Trajectory
 from .planar import PlanarModel
-from .transit_solve import interval_profiles
+from .transit_solve import interval_profiles, sample_energies
 
 
 def kernel_arrays(pm: PlanarModel, family=None) -> tuple:
@@ -104,4 +104,6 @@ class CyrkPlanar:
         return (res.y if ok else None), int(12 * res.steps_taken), res.message
 
     def outputs(self, segs, ta, tb, ts, Y):
-        return self.pk.outputs(np.ascontiguousarray(ts), np.ascontiguousarray(Y), *self._args(segs, ta, tb))
+        """F, P, |r_c| from the kernel and the energy (P13) at the samples."""
+        out = self.pk.outputs(np.ascontiguousarray(ts), np.ascontiguousarray(Y), *self._args(segs, ta, tb))
+        return out, sample_energies(self.system, segs, ts, Y)

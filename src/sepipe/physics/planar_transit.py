@@ -104,8 +104,9 @@ class PlanarTransitSystem:
         """2 Omega e_z x w for vectors w (3, k)."""
         return 2.0 * self.Om * np.array([-w[1], w[0], np.zeros_like(w[0])])
 
-    def evaluate(self, t, q, qdot, segs):
-        """qddot (P12), the drive's generalized force G_c (N, P13) and power P_c (W), each (k,)."""
+    def _dynamics(self, t, q, qdot, segs):
+        """qddot (P12) and, per climber, the acceleration demand rddot + 2 Omega e_z x rdot - g (3, k), r_S,
+        the speed s' and the position r_c."""
         pm = self.model
         Jc, r, rS, rdot, a, v = self.kinematics(t, q, qdot, segs)
         g = pm.body_accelerations(r)
@@ -117,14 +118,19 @@ class PlanarTransitSystem:
         for k, fk in enumerate(pm.split(qddot)):
             acc[k] = Jc.T @ fk
         acc += a + self._coriolis(rdot) - g  # rddot + 2 Omega x rdot - g
+        return qddot, acc, rS, v, r
+
+    def evaluate(self, t, q, qdot, segs):
+        """qddot (P12), the drive's generalized force G_c (N, P13) and power P_c (W), each (k,)."""
+        qddot, acc, rS, v, _ = self._dynamics(t, q, qdot, segs)
         G = self.m * np.sum(rS * acc, axis=0)
         return qddot, G, G * v
 
     def sample(self, t, q, qdot, segs):
         """Drive force along the ribbon F_c = G_c / |r_S| (N), power P_c (W) and radius |r_c| (m), each (k,)."""
-        _, G, P = self.evaluate(t, q, qdot, segs)
-        _, r, rS, _, _, _ = self.kinematics(t, q, qdot, segs)
-        return G / np.sqrt(np.sum(rS * rS, axis=0)), P, np.sqrt(np.sum(r * r, axis=0))
+        _, acc, rS, v, r = self._dynamics(t, q, qdot, segs)
+        G = self.m * np.sum(rS * acc, axis=0)
+        return G / np.sqrt(np.sum(rS * rS, axis=0)), G * v, np.sqrt(np.sum(r * r, axis=0))
 
     def rhs(self, t, y, segs=None):
         n = self.model.n
@@ -157,13 +163,8 @@ class PlanarTransitSystem:
 
     def anchor_force(self, t, q, qdot, segs) -> np.ndarray:
         """Force (3,) the anchor exerts on ribbon and climbers (N); its torque about the axis is R F_y (P14)."""
-        qddot, _, _ = self.evaluate(t, q, qdot, segs)
-        Jc, r, _, rdot, a, _ = self.kinematics(t, q, qdot, segs)
-        pm = self.model
-        acc = a + self._coriolis(rdot) - pm.body_accelerations(r)
-        for k, fk in enumerate(pm.split(qddot)):
-            acc[k] += Jc.T @ fk
-        return pm.anchor_force(q, qdot, qddot) + (self.m * acc).sum(axis=1)
+        qddot, acc, _, _, _ = self._dynamics(t, q, qdot, segs)
+        return self.model.anchor_force(q, qdot, qddot) + (self.m * acc).sum(axis=1)
 
     def jump(self, t, q, qdot, old, new):
         """qdot after the climbers pass kinks (pieces old -> new): momentum continuity. Returns the new qdot

@@ -51,6 +51,12 @@ def event_times(system: TransitSystem, duration_s: float) -> np.ndarray:
     return ts[(ts > 0.0) & (ts < duration_s)]
 
 
+def sample_energies(system, segs, ts, Y) -> np.ndarray:
+    """The system's energy (MC10) at the samples ts of the states Y, on the pieces ``segs``."""
+    n = system.model.n
+    return np.array([system.energy(t, Y[:n, i], Y[n:2 * n, i], segs) for i, t in enumerate(ts)])
+
+
 def interval_profiles(transits, ta: float, tb: float) -> np.ndarray:
     """(k, 4) rows (t_a, s_a, v_a, acc) of the climbers in the interval [ta, tb], where each moves with constant
     acceleration (the interval ends at every breakpoint of its profile): the kernels' ``prof`` argument."""
@@ -81,13 +87,13 @@ class _Scipy:
         return (sol.y if ok else None), int(sol.nfev), sol.message
 
     def outputs(self, segs, ta, tb, ts, Y):
-        """F, P, r (k, len(ts)) at the samples ts (the system's ``sample``)."""
+        """F, P, r (3, k, len(ts)) at the samples ts (the system's ``sample``) and the energy E (MC10) there."""
         n, sy = self.system.model.n, self.system
         out = np.empty((3, sy.m.size, ts.size))
         for i, t in enumerate(ts):
             F, P, r = sy.sample(t, Y[:n, i], Y[n:2 * n, i], segs)
             out[0, :, i], out[1, :, i], out[2, :, i] = F, P[:sy.m.size], r
-        return out
+        return out, sample_energies(sy, segs, ts, Y)
 
 
 class _Cyrk:
@@ -127,7 +133,12 @@ class _Cyrk:
         return (res.y if ok else None), int(12 * res.steps_taken), res.message
 
     def outputs(self, segs, ta, tb, ts, Y):
-        return self.tk.outputs(np.ascontiguousarray(ts), np.ascontiguousarray(Y), *self._args(segs, ta, tb))[:3]
+        """F, P, r from the kernel, and E (MC10) from its r and rdot (no Python rows per sample)."""
+        F, P, r, rdot = self.tk.outputs(np.ascontiguousarray(ts), np.ascontiguousarray(Y), *self._args(segs, ta, tb))
+        n, sy = self.system.model.n, self.system
+        E = np.array([sy.model.energy(Y[:n, i], Y[n:2 * n, i]) + sy.climber_energy(r[:, i], rdot[:, i])
+                      for i in range(ts.size)])
+        return np.array([F, P, r]), E
 
 
 class _CyrkControlled(_Cyrk):
@@ -184,8 +195,7 @@ def simulate(system: TransitSystem, q0, qdot0, duration_s: float, n_out: int, rt
         nfev += calls
         Y[:, sel] = sol[:, :sel.size]
         if sel.size:
-            OUT[:, :, sel] = path.outputs(segs, ta, tb, t_out[sel], Y[:, sel])
-            E[sel] = [system.energy(t_out[j], Y[:n, j], Y[n:2 * n, j], segs) for j in sel]  # (MC10)
+            OUT[:, :, sel], E[sel] = path.outputs(segs, ta, tb, t_out[sel], Y[:, sel])
         y = sol[:, -1]
     q, qdot, W, W_extra = Y[:n], Y[n:2 * n], Y[2 * n:2 * n + k], Y[2 * n + k:]
     s, v = (np.array([getattr(tr, f)(t_out) for tr in system.transits]) for f in ("position", "speed"))

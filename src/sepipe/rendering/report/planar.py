@@ -2,7 +2,8 @@
 
 Inputs: the run catalog of the planar cases (:mod:`sepipe.analysis.planar_metrics`' columns, thesis units), the
 mode-convergence and period tables of :mod:`sepipe.analysis.planar_study`, and figure paths relative to the report.
-Every number comes from these inputs; the wording is ``templates/planar.md``. A missing case gives a
+Every number comes from these inputs, except the checks quoted in the head, which are the tests' measured
+agreement (tests/test_planar*.py); the wording is ``templates/planar.md``. A missing case gives a
 "not computed" line in its place.
 """
 from __future__ import annotations
