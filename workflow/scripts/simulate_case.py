@@ -19,5 +19,7 @@ if sm.params.get("values") is not None:  # a reduced sweep (tiny config): the me
         wanted = [float(v) for v in sm.params["values"]]
         only = [label for (label, _), v in zip(sweep_members(base), base.sweep["values"])
                 if any(math.isclose(float(v), w, rel_tol=1e-9) for w in wanted)]
-paths = run_case(overrides, outdir, only=only)  # metrics: rule extract_metrics
+# progress lines go to the job's log, only with SEPIPE_PROGRESS=on (the log is not a terminal)
+with open(sm.log[0], "a", buffering=1) as log:
+    paths = run_case(overrides, outdir, only=only, report_to=log)  # metrics: rule extract_metrics
 logging.info("wrote %d runs to %s", len(paths), outdir)

@@ -41,6 +41,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
+from . import clock
 from . import design
 from .model import Model
 
@@ -279,7 +280,7 @@ def simulate(system: ActuatorSystem, x0, t_eval, rtol: float = 1e-9, atol=1e-4, 
     if backend == "scipy":
         from scipy.integrate import solve_ivp
 
-        sol = solve_ivp(system.rhs, (t_eval[0], t_eval[-1]), y0, method="DOP853", t_eval=t_eval, rtol=rtol,
+        sol = solve_ivp(clock.tracked(system.rhs), (t_eval[0], t_eval[-1]), y0, method="DOP853", t_eval=t_eval, rtol=rtol,
                         atol=atol)
         X, calls, name, ok = sol.y, int(sol.nfev), "scipy DOP853", sol.status == 0
     else:
@@ -299,4 +300,5 @@ def simulate(system: ActuatorSystem, x0, t_eval, rtol: float = 1e-9, atol=1e-4, 
         calls, name = int(12 * res.steps_taken), f"CyRK {CyRK.__version__} DOP853 + numba RHS"
     if not (ok and X.shape == (y0.size, t_eval.size) and np.all(np.isfinite(X))):
         raise RuntimeError(f"integration failed ({label}, {name}, rtol={rtol:g})")
+    clock.reached(t_eval[-1])
     return X, calls, f"{name} ({label}), rtol {rtol:g}"

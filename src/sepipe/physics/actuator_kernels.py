@@ -48,8 +48,8 @@ def rhs_inplace(dy, t, y, r0, J, w, shift, K, g_el, Minv, alpha, om2, mu, law, l
 def rhs_c(dy_ptr, t, y_ptr, args_ptr):
     """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.cyrk_c.solve`; arguments packed by
     :func:`sepipe.physics.cyrk_c.pack` in its order (r0, J, w, shift, K, g_el, Minv, alpha, om2, mu, law, lags)."""
-    dy, y, a = cyrk_c.views(dy_ptr, y_ptr, args_ptr)
-    r0, o = cyrk_c.vec(a, 2)
+    dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
+    r0, o = cyrk_c.vec(a, cyrk_c.FIRST)
     J, o = cyrk_c.mat(a, o)
     w, o = cyrk_c.vec(a, o)
     shift, o = cyrk_c.vec(a, o)

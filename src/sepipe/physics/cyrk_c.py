@@ -8,10 +8,11 @@ solver is CyRK's C entry point (the one ``CyRK.nbsolve2_ivp`` uses) called throu
 Same solver, same settings, same arithmetic in the kernel: the solution is bit for bit that of
 ``pysolve_ivp(..., pass_dy_as_arg=True)``.
 
-The kernel's arguments travel in one float64 array built by :func:`pack`: ``[total length, len(y), item,
-item, ...]``, each array item as its shape then its values (C order), each scalar as itself. The C callback
-reads them back in the same order with :func:`scalar`, :func:`vec`, :func:`mat`, :func:`arr4` and
-:func:`ints` (views, no copies, except ``ints``).
+The kernel's arguments travel in one float64 array built by :func:`pack`: ``[total length, len(y), clock
+address, item, item, ...]``, each array item as its shape then its values (C order), each scalar as itself.
+The C callback reads them back in the same order, from offset :data:`FIRST`, with :func:`scalar`, :func:`vec`,
+:func:`mat`, :func:`arr4` and :func:`ints` (views, no copies, except ``ints``). :func:`views` also stores the
+time of each call at the clock address (:data:`sepipe.physics.clock.CLOCK`, read by the progress report; 0: none).
 """
 from __future__ import annotations
 
@@ -20,6 +21,9 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 from numba import types
+from numba.extending import intrinsic
+
+from . import clock
 
 SIGNATURE = types.void(types.CPointer(types.float64), types.float64, types.CPointer(types.float64),
                        types.CPointer(types.float64))  # f(dy, t, y, args)
@@ -30,17 +34,21 @@ def cfunc(fn):
     return numba.cfunc(SIGNATURE, cache=True)(fn)
 
 
+FIRST = 3  # offset of the first item: after the header (total length, len(y), clock address)
+
+
 def pack(n_y: int, *items) -> np.ndarray:
-    """The kernel's arguments in one float64 array: header (total length, ``n_y``), then each item, an array as
-    its shape and its values in C order (integers stored exactly as floats), a Python number as itself."""
-    parts = [np.zeros(2)]
+    """The kernel's arguments in one float64 array: header (total length, ``n_y``, the address of
+    :data:`sepipe.physics.clock.CLOCK`, exact in a float64 below 2**53), then each item, an array as its shape and its
+    values in C order (integers stored exactly as floats), a Python number as itself."""
+    parts = [np.zeros(FIRST)]
     for item in items:
         a = np.asarray(item, dtype=float)
         if a.ndim:
             parts.append(np.asarray(a.shape, dtype=float))
         parts.append(a.ravel())
     out = np.concatenate(parts)
-    out[0], out[1] = out.size, n_y
+    out[0], out[1], out[2] = out.size, n_y, clock.address()
     return out
 
 
@@ -79,10 +87,25 @@ def ints(a, o):
     return v.astype(np.int64), o
 
 
+@intrinsic
+def _double_at(typingctx, address):
+    """The float64 pointer at an integer address (LLVM ``inttoptr``)."""
+    sig = types.CPointer(types.float64)(types.int64)
+
+    def codegen(context, builder, signature, args):
+        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
+
+    return sig, codegen
+
+
 @numba.njit(cache=True)
-def views(dy_ptr, y_ptr, args_ptr):
-    """dy and y (len(y),) and the packed arguments as arrays over the solver's pointers."""
-    head = numba.carray(args_ptr, (2,))
+def views(dy_ptr, t, y_ptr, args_ptr):
+    """dy and y (len(y),) and the packed arguments as arrays over the solver's pointers; ``t`` (s) is stored
+    at the packed clock address (the progress report's; nothing if 0)."""
+    head = numba.carray(args_ptr, (FIRST,))
+    where = np.int64(head[2])
+    if where != 0:
+        numba.carray(_double_at(where), (1,))[0] = t
     n_y = int(head[1])
     return (numba.carray(dy_ptr, (n_y,)), numba.carray(y_ptr, (n_y,)),
             numba.carray(args_ptr, (int(head[0]),)))

@@ -10,6 +10,7 @@ import scipy.linalg as sla
 import scipy.sparse.linalg as spla
 from scipy.integrate import solve_ivp
 
+from . import clock
 from .model import Model
 
 Load = Callable[[float, np.ndarray], np.ndarray]  # (t, q) -> generalized force (N per unit q)
@@ -99,10 +100,11 @@ def integrate(model: Model, q0, qdot0, duration_s: float, n_out: int, method: st
         raise ValueError(f"sim.backend: {CYRK_NEEDS}, and no time-dependent loads")
     if backend == "cyrk" or (backend == "auto" and fast_ok):
         return _integrate_cyrk(model, y0, duration_s, t_eval, rtol, atol)
-    sol = solve_ivp(make_rhs(model, loads), (0.0, duration_s), y0, method=method, t_eval=t_eval,
+    sol = solve_ivp(clock.tracked(make_rhs(model, loads)), (0.0, duration_s), y0, method=method, t_eval=t_eval,
                     rtol=rtol, atol=atol)
     if sol.status != 0 or not np.all(np.isfinite(sol.y)) or sol.y.shape[1] != n_out:
         raise RuntimeError(f"integration failed ({method}, rtol={rtol:g}): {sol.message}")
+    clock.reached(duration_s)
     return Trajectory(t=sol.t, q=sol.y[:n], qdot=sol.y[n:], nfev=int(sol.nfev),
                       integrator=f"scipy {scipy.__version__} solve_ivp {method}, rtol {rtol:g}")
 
@@ -127,6 +129,7 @@ def _integrate_cyrk(model: Model, y0, duration_s, t_eval, rtol, atol) -> Traject
     res = cyrk_c.solve(rhs_c, (0.0, duration_s), y0, t_eval, cyrk_c.pack(2 * n, *_compiled_args(model)), rtol, atol)
     if not res.success or res.y.shape != (2 * n, t_eval.size) or not np.all(np.isfinite(res.y)):
         raise RuntimeError(f"integration failed (cyrk DOP853, rtol={rtol:g}): {res.message}")
+    clock.reached(duration_s)
     # Estimate: DOP853 takes 12 stage evaluations per accepted step; rejected steps and the 3 extra stages of
     # its dense output are not counted, so this is a lower bound (scipy's nfev counts all of them).
     import CyRK

@@ -1,5 +1,5 @@
 """Compiled right-hand side of the planar ribbon with climbers, eqs. (P3) and (P10)-(P13), for assumed-modes
-ribbons (numba; called by CyRK's DOP853).
+ribbons (numba; :func:`rhs_c` is the C callback of CyRK's DOP853, :mod:`sepipe.physics.cyrk_c`).
 
 The same equations as :meth:`sepipe.physics.planar.PlanarModel.acceleration` (no climbers) and
 :meth:`sepipe.physics.planar_transit.PlanarTransitSystem.evaluate`, written without Python objects. The rows
@@ -13,6 +13,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from . import cyrk_c
 from .transit_kernels import jet
 
 
@@ -141,3 +142,26 @@ def outputs(ts, Y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, 
                  qdd, G, P, rad, F)
         out[0, :, i], out[1, :, i], out[2, :, i] = F, P, rad
     return out
+
+
+@cyrk_c.cfunc
+def rhs_c(dy_ptr, t, y_ptr, args_ptr):
+    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.cyrk_c.solve`, its arguments after
+    (dy, t, y) :func:`sepipe.physics.cyrk_c.pack`-ed in the same order."""
+    dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
+    r0, o = cyrk_c.vec(a, cyrk_c.FIRST)
+    J, o = cyrk_c.mat(a, o)
+    w, o = cyrk_c.vec(a, o)
+    D, o = cyrk_c.mat(a, o)
+    cel, o = cyrk_c.vec(a, o)
+    Minv, o = cyrk_c.mat(a, o)
+    m, o = cyrk_c.vec(a, o)
+    seg, o = cyrk_c.ints(a, o)
+    prof, o = cyrk_c.mat(a, o)
+    kind, o = cyrk_c.ints(a, o)
+    beta, o = cyrk_c.vec(a, o)
+    wav, o = cyrk_c.mat(a, o)
+    coef, o = cyrk_c.arr4(a, o)
+    end, o = cyrk_c.vec(a, o)
+    geo, o = cyrk_c.vec(a, o)
+    rhs_inplace(dy, t, y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo)

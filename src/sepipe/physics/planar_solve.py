@@ -14,6 +14,7 @@ import scipy
 import scipy.linalg as sla
 from scipy.integrate import solve_ivp
 
+from . import clock
 from . import transit_kernels as tk
 from .integrate import BACKENDS, Trajectory
 from .planar import PlanarModel
@@ -54,25 +55,26 @@ def integrate_free(pm: PlanarModel, q0, qdot0, duration_s: float, n_out: int, rt
     t_eval = np.linspace(0.0, duration_s, n_out)
     atol = np.concatenate([np.full(n, atol_m), np.full(n, atol_m * 1e-2)])
     if backend == "cyrk" or (backend == "auto" and not pm.sparse):
-        from CyRK import pysolve_ivp
-
+        from . import cyrk_c
         from . import planar_kernels as pk
 
         fixed, packed = kernel_arrays(pm)
         m, seg, prof = _no_climbers()
-        res = pysolve_ivp(pk.rhs_inplace, (0.0, float(duration_s)), y0, method="DOP853", t_eval=t_eval,
-                          args=fixed + (m, seg, prof) + packed, rtol=rtol, atol=atol, pass_dy_as_arg=True)
+        res = cyrk_c.solve(pk.rhs_c, (0.0, float(duration_s)), y0, t_eval,
+                           cyrk_c.pack(y0.size, *fixed, m, seg, prof, *packed), rtol, atol)
         if not res.success or res.y.shape != (2 * n, n_out) or not np.all(np.isfinite(res.y)):
             raise RuntimeError(f"integration failed (cyrk DOP853, rtol={rtol:g}): {res.message}")
+        clock.reached(duration_s)
         import CyRK
         import numba
 
         return Trajectory(t=t_eval, q=res.y[:n], qdot=res.y[n:], nfev=int(12 * res.steps_taken),
                           integrator=f"CyRK {CyRK.__version__} DOP853 + numba {numba.__version__} planar RHS, "
                                      f"rtol {rtol:g}")
-    sol = solve_ivp(pm.rhs, (0.0, duration_s), y0, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
+    sol = solve_ivp(clock.tracked(pm.rhs), (0.0, duration_s), y0, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
     if sol.status != 0 or not np.all(np.isfinite(sol.y)) or sol.y.shape[1] != n_out:
         raise RuntimeError(f"integration failed (DOP853, rtol={rtol:g}): {sol.message}")
+    clock.reached(duration_s)
     return Trajectory(t=sol.t, q=sol.y[:n], qdot=sol.y[n:], nfev=int(sol.nfev),
                       integrator=f"scipy {scipy.__version__} solve_ivp DOP853 (planar), rtol {rtol:g}")
 
@@ -96,10 +98,10 @@ class CyrkPlanar:
             + self.packed
 
     def solve(self, segs, ta, tb, y, t_eval, rtol, atol):
-        from CyRK import pysolve_ivp
+        from . import cyrk_c
 
-        res = pysolve_ivp(self.pk.rhs_inplace, (float(ta), float(tb)), np.ascontiguousarray(y), method="DOP853",
-                          t_eval=t_eval, args=self._args(segs, ta, tb), rtol=rtol, atol=atol, pass_dy_as_arg=True)
+        res = cyrk_c.solve(self.pk.rhs_c, (ta, tb), y, t_eval, cyrk_c.pack(y.size, *self._args(segs, ta, tb)),
+                           rtol, atol)
         ok = res.success and res.y.shape == (y.size, t_eval.size)
         return (res.y if ok else None), int(12 * res.steps_taken), res.message
 

@@ -226,7 +226,7 @@ def outputs(ts, Y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef,
 def unpack(a):
     """The arguments of :func:`rhs_inplace` after (dy, t, y) from their :func:`sepipe.physics.cyrk_c.pack`-ed
     array, and the offset of what follows them (the extra arguments of :func:`controlled_rhs_inplace`)."""
-    r0, o = cyrk_c.vec(a, 2)
+    r0, o = cyrk_c.vec(a, cyrk_c.FIRST)
     J, o = cyrk_c.mat(a, o)
     w, o = cyrk_c.vec(a, o)
     A, o = cyrk_c.mat(a, o)
@@ -248,7 +248,7 @@ def unpack(a):
 @cyrk_c.cfunc
 def rhs_c(dy_ptr, t, y_ptr, args_ptr):
     """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.cyrk_c.solve` (arguments: :func:`unpack`)."""
-    dy, y, a = cyrk_c.views(dy_ptr, y_ptr, args_ptr)
+    dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
     args, _ = unpack(a)
     rhs_inplace(dy, t, y, *args)
 
@@ -257,7 +257,7 @@ def rhs_c(dy_ptr, t, y_ptr, args_ptr):
 def controlled_rhs_c(dy_ptr, t, y_ptr, args_ptr):
     """:func:`controlled_rhs_inplace` as a C callback: :func:`unpack`'s arguments, then on_b, law, ref_s,
     ref_dT."""
-    dy, y, a = cyrk_c.views(dy_ptr, y_ptr, args_ptr)
+    dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
     args, o = unpack(a)
     on_b, o = cyrk_c.scalar(a, o)
     law, o = cyrk_c.vec(a, o)

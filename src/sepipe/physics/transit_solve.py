@@ -13,6 +13,7 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.integrate import solve_ivp
 
+from . import clock
 from .climbers import TransitSystem
 
 BACKENDS = ("auto", "scipy", "cyrk")
@@ -82,7 +83,7 @@ class _Scipy:
             qddot, _, P = sy.evaluate(t, yy[:n], yy[n:2 * n], segs)
             return np.concatenate([yy[n:2 * n], qddot, P])
 
-        sol = solve_ivp(fun, (ta, tb), y, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
+        sol = solve_ivp(clock.tracked(fun), (ta, tb), y, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
         ok = sol.status == 0 and sol.y.shape[1] == t_eval.size
         return (sol.y if ok else None), int(sol.nfev), sol.message
 
@@ -193,6 +194,7 @@ def simulate(system: TransitSystem, q0, qdot0, duration_s: float, n_out: int, rt
         if sol is None or not np.all(np.isfinite(sol)):
             raise RuntimeError(f"integration failed ({path.name}, rtol={rtol:g}) in [{ta:g}, {tb:g}] s: {message}")
         nfev += calls
+        clock.reached(tb)
         Y[:, sel] = sol[:, :sel.size]
         if sel.size:
             OUT[:, :, sel], E[sel] = path.outputs(segs, ta, tb, t_out[sel], Y[:, sel])

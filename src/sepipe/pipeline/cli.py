@@ -162,6 +162,7 @@ def _task(cfg) -> None:
     """The Hydra task: validate, simulate, write (one line and exit 2 on a bad value or an unwritable output)."""
     from hydra.core.hydra_config import HydraConfig
 
+    from . import progress
     from .api import simulate
     from .validation import validate
 
@@ -169,14 +170,15 @@ def _task(cfg) -> None:
         validate(cfg)
         check_output(cfg.output, probe=False)
         out = Path(cfg.output) if cfg.output else Path(HydraConfig.get().runtime.output_dir) / "run.nc"
-        ds = simulate(cfg)
-    except bad_input() as exc:  # found only once the model is built (an unstable equilibrium): same one line
+        with progress.from_environment(out.stem, cfg.sim.duration_h) as report:
+            ds = simulate(cfg)  # some bad values show only once the model is built (an unstable equilibrium)
+            report.stage("writing the NetCDF")
+            try:
+                path = files.write_netcdf(ds, out)
+            except OSError as exc:  # the disk filled up, the folder went away: no file is left either way
+                raise ValueError(f"output: cannot write {str(out)!r} ({exc.strerror or exc})") from None
+    except bad_input() as exc:
         _say(f"sepipe-run: error: {one_line(exc)}")
-        sys.exit(2)
-    try:
-        path = files.write_netcdf(ds, out)
-    except OSError as exc:  # the disk filled up, the folder went away: no file is left either way
-        _say(f"sepipe-run: error: output: cannot write {str(out)!r} ({exc.strerror or exc})")
         sys.exit(2)
     print(path)
 

@@ -2,10 +2,12 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TextIO
 
 import pandas as pd
 from omegaconf import DictConfig
 
+from . import progress
 from .api import simulate
 from .compose import compose
 from .files import atomic_output, write_netcdf
@@ -34,7 +36,8 @@ def run_one(cfg: DictConfig, output) -> Path:
     return write_netcdf(simulate(cfg), output)
 
 
-def run_case(overrides: list[str], outdir, only: list[str] | None = None, on_run=None) -> list[Path]:
+def run_case(overrides: list[str], outdir, only: list[str] | None = None, on_run=None,
+             report_to: TextIO | None = None) -> list[Path]:
     """Run every sweep member of the case chosen by ``overrides`` into ``outdir/<label>.nc``.
 
     All members are composed and validated before the first simulation, so a bad value fails before any
@@ -42,6 +45,7 @@ def run_case(overrides: list[str], outdir, only: list[str] | None = None, on_run
     :func:`sepipe.pipeline.files.outdated_run_lists` checks) lists exactly these runs; a file left over from
     an older sweep in the same folder is not in it. ``on_run(path, dataset)`` is called after each write
     (:func:`sepipe.analysis.catalog.catalog_case` uses it to extract metrics without re-reading the file).
+    Each run reports its progress on ``report_to`` (default stderr) as :mod:`sepipe.pipeline.progress` says.
     """
     outdir = Path(outdir)
     base = compose(overrides)
@@ -53,10 +57,13 @@ def run_case(overrides: list[str], outdir, only: list[str] | None = None, on_run
                              f"the case has {', '.join(label for label, _ in all_members)}")
     members = [(label, compose(overrides + extra)) for label, extra in all_members
                if only is None or label in only]
+    progress.from_environment("", 1.0)  # a bad SEPIPE_PROGRESS fails before the first run
     paths = []
     for label, cfg in members:
-        ds = simulate(cfg)
-        paths.append(write_netcdf(ds, outdir / f"{label}.nc"))
+        with progress.from_environment(label, cfg.sim.duration_h, stream=report_to) as rep:
+            ds = simulate(cfg)
+            rep.stage("writing the NetCDF")
+            paths.append(write_netcdf(ds, outdir / f"{label}.nc"))
         if on_run is not None:
             on_run(paths[-1], ds)
     with atomic_output(outdir / "runs.csv") as tmp:
