@@ -170,7 +170,8 @@ def _task(cfg) -> None:
         validate(cfg)
         check_output(cfg.output, probe=False)
         out = Path(cfg.output) if cfg.output else Path(HydraConfig.get().runtime.output_dir) / "run.nc"
-        with progress.from_environment(out.stem, cfg.sim.duration_h) as report:
+        label = out.stem if cfg.output else out.parent.name  # a multirun's job: its folder, 0, 1, ...
+        with progress.from_environment(label, cfg.sim.duration_h) as report:
             ds = simulate(cfg)  # some bad values show only once the model is built (an unstable equilibrium)
             report.stage("writing the NetCDF")
             try:
