@@ -13,6 +13,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from ..physics.params import HOUR, KM, Params
+from .printed_kernel import compiled_rhs
 from .transcription import PrintedSystem, assemble
 
 
@@ -64,7 +65,8 @@ def simulate_printed(params: Params, n_modes: int = 5, typos: Iterable[str] = ()
     if q0 is not None:
         y0[:n] = q0
     atol = np.concatenate([np.full(n, atol_m / p.R), np.full(n, atol_m * 1e-2 / (p.R * p.Omega))])
-    sol = solve_ivp(rhs, (0.0, tau_end), y0, method=method, t_eval=tau_eval, rtol=rtol, atol=atol)
+    fun = compiled_rhs(sysm, MB, MK, Minv) or rhs  # the same values, compiled (printed_kernel)
+    sol = solve_ivp(fun, (0.0, tau_end), y0, method=method, t_eval=tau_eval, rtol=rtol, atol=atol)
     if sol.status != 0 or not np.all(np.isfinite(sol.y)):
         raise RuntimeError(f"printed integration failed: {sol.message}")
     q = sol.y[:n]

@@ -20,10 +20,15 @@ def rhs_inplace(dy, t, y, r0, J, w, shift, K, g_el, Minv, alpha, om2, mu, law, l
     n1 = n + 1
     q = y[:n].copy()
     b, bdot = y[n], y[n1 + n]
-    r = r0 + shift * b + J @ q
-    wf = w * (om2 * r - mu / (r * r))
+    wf = J @ q  # r = r0 + shift b + J q, then wf = w (om2 r - mu / r^2): numpy's steps in one loop
+    for p in range(wf.size):
+        rp = (r0[p] + shift[p] * b) + wf[p]
+        wf[p] = w[p] * (om2 * rp - mu / (rp * rp))
     Q = np.empty(n1)
-    Q[:n] = J.T @ wf - g_el - K @ q
+    Q[:n] = J.T @ wf
+    Kq = K @ q
+    for i in range(n):
+        Q[i] = (Q[i] - g_el[i]) - Kq[i]
     Q[n] = (shift * wf).sum()
     Ta = Q[n] - alpha @ Q[:n]
     Tm = y[2 * n1 + lags - 1] if lags > 0 else Ta

@@ -48,8 +48,12 @@ def make_rhs(model: Model, loads: tuple[Load, ...] = ()):
             return lambda x: csr_matvec(A.indptr, A.indices, A.data, x)
 
         Jx, JTx, Kx, g = matvec(J), matvec(J.T.tocsr()), matvec(model.K), model.g_el
+        csr = [x for A in (J.tocsr(), J.T.tocsr(), model.K.tocsr()) for x in (A.indptr, A.indices, A.data)]
+        from .kernels import fem_force
 
         def accel(t, q):
+            if not loads:  # the same sums in one compiled call (kernels.fem_force)
+                return solve(fem_force(q, r0, w, om2, mu, g, *csr))
             r = r0 + Jx(q)
             Q = JTx(w * (om2 * r - mu / r**2)) - g - Kx(q)
             for load in loads:

@@ -53,3 +53,19 @@ def csr_matvec(indptr, indices, data, x):
             s += data[jj] * x[indices[jj]]
         y[i] = s
     return y
+
+
+@numba.njit(cache=True)
+def fem_force(q, r0, w, om2, mu, g, Jp, Ji, Jd, Tp, Ti, Td, Kp, Ki, Kd):
+    """Q(q) = J^T (w (om2 r - mu / r^2)) - g - K q, r = r0 + J q, of a sparse (FEM) model with J, J^T, K in CSR
+    (indptr, indices, data): the three :func:`csr_matvec` products and numpy's elementwise steps in one call, the
+    same values bit for bit as integrate.make_rhs's Python composition of them."""
+    r = csr_matvec(Jp, Ji, Jd, q)
+    for p in range(r.size):
+        rp = r0[p] + r[p]
+        r[p] = w[p] * (om2 * rp - mu / rp ** 2)
+    Q = csr_matvec(Tp, Ti, Td, r)
+    Kq = csr_matvec(Kp, Ki, Kd, q)
+    for i in range(Q.size):
+        Q[i] = (Q[i] - g[i]) - Kq[i]
+    return Q

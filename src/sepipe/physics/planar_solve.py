@@ -18,7 +18,7 @@ from . import clock
 from . import transit_kernels as tk
 from .integrate import BACKENDS, Trajectory
 from .planar import PlanarModel
-from .transit_solve import interval_profiles, sample_energies
+from .transit_solve import interval_profiles
 
 
 def kernel_arrays(pm: PlanarModel, family=None) -> tuple:
@@ -32,6 +32,36 @@ def kernel_arrays(pm: PlanarModel, family=None) -> tuple:
     ratio = (p.R + p.L01 * (1.0 + p.eps0)) / p.R
     geo = np.array([p.L01, p.L02, p.R, 1.0 + p.eps0, p.Omega, p.mu, float(pm.n_fields)])
     return fixed, tk.pack_rows(basis, N, first, ratio) + (geo,)
+
+
+def diagnostics(pm: PlanarModel, t, q, qdot, system=None, segs=None):
+    """Compiled per-sample integrals at the samples t (s) of (q, qdot) (n, T) of an assumed-modes ribbon:
+    kinetic energy, Jacobi integral, angular momentum (T,), the climbers' angular momenta (k, T) and the
+    anchor's force (T, 3) (:func:`sepipe.physics.planar_integrals.diagnostics`); ``system``: the
+    :class:`~sepipe.physics.planar_transit.PlanarTransitSystem` whose climbers are on the pieces ``segs``
+    (one list per sample), None for the free ribbon. The Python methods are the reference
+    (tests/test_planar_compiled_diagnostics.py)."""
+    from . import planar_integrals as pk
+
+    p, T = pm.params, np.size(t)
+    fixed, packed = kernel_arrays(pm, system.rows.family if system is not None else None)
+    if system is None:
+        m, s_ref = np.zeros(0), np.zeros(0)
+        S = V = A = np.zeros((0, T))
+        seg = np.zeros((0, T), dtype=np.int64)
+    else:
+        m = np.ascontiguousarray(system.m, dtype=float)
+        s_ref = p.R + system.one * np.array([tr.start_m for tr in system.transits])
+        S, V, A = (np.ascontiguousarray(np.array(x).T.reshape(m.size, T))
+                   for x in zip(*(system.profile(tt) for tt in t)))
+        seg = np.ascontiguousarray(np.array(segs, dtype=np.int64).T.reshape(m.size, T))
+    Y = np.ascontiguousarray(np.vstack([q, qdot]))
+    # the free ribbon's accelerations by its Cholesky solve, as PlanarModel.anchor_force takes them
+    qdd = np.zeros((pm.n, 0)) if system is not None else \
+        np.ascontiguousarray(np.array([pm.acceleration(x, v) for x, v in zip(q.T, qdot.T)]).T.reshape(pm.n, T))
+    kin, E, H, Hc, F = pk.diagnostics(Y, S, V, A, seg, *fixed, np.ascontiguousarray(pm.base.M),
+                                      np.ascontiguousarray(pm.base.inertial), m, s_ref, *packed, p.eps0, qdd)
+    return kin, E, H, Hc, F.T
 
 
 def _no_climbers():
@@ -106,6 +136,8 @@ class CyrkPlanar:
         return (res.y if ok else None), int(12 * res.steps_taken), res.message
 
     def outputs(self, segs, ta, tb, ts, Y):
-        """F, P, |r_c| from the kernel and the energy (P13) at the samples."""
+        """F, P, |r_c| from the kernel and the energy (P13) at the samples (compiled: :func:`diagnostics`)."""
         out = self.pk.outputs(np.ascontiguousarray(ts), np.ascontiguousarray(Y), *self._args(segs, ta, tb))
-        return out, sample_energies(self.system, segs, ts, Y)
+        n = self.system.model.n
+        E = diagnostics(self.system.model, ts, Y[:n], Y[n:2 * n], self.system, [list(segs)] * np.size(ts))[1]
+        return out, E

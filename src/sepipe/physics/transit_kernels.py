@@ -107,6 +107,30 @@ def jet(s, seg, kind, beta, wav, coef, end, L01, L02):
 
 
 @numba.njit(cache=True)
+def solve_small(S, x):
+    """np.linalg.solve(S, x) for a vector x; one climber (1 x 1) by the division LAPACK's dgesv makes, bit for bit,
+    without its copies and checks."""
+    if S.shape[0] == 1:
+        return x / S[0, 0]
+    return np.linalg.solve(S, x)
+
+
+@numba.njit(cache=True)
+def _ribbon(q, r0, J, w, A, b, C, om2, mu):
+    """X = A (w f(r)) - b - C q (MC6 without the climbers), r = r0 + J q, f = om2 r - mu / r^2; the elementwise
+    steps in one loop (numpy's arithmetic, no temporaries)."""
+    r = J @ q
+    for p in range(r.size):
+        rp = r0[p] + r[p]
+        r[p] = w[p] * (om2 * rp - mu / (rp * rp))
+    X = A @ r
+    Cq = C @ q
+    for i in range(X.size):
+        X[i] = (X[i] - b[i]) - Cq[i]
+    return X
+
+
+@numba.njit(cache=True)
 def _climbers(t, q, qd, m, seg, prof, kind, beta, wav, coef, end, geo, on_b, JT, rc, rdot, b_c, a_tr, f_c, v_c):
     """Per climber at (t, q, qd): rows JT (k, n), r_c (MC2), b_c, rdot_c (MC3), a_c (MC5), f(r_c), s'. With
     n = 2N + 1 (a controlled ribbon, controlled_transit) the last row entry is ``on_b``."""
@@ -135,8 +159,7 @@ def evaluate(t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef,
     n, k = b.size, m.size
     om2, mu = geo[4], geo[5]
     q, qd = y[:n].copy(), y[n:2 * n].copy()  # contiguous, whatever layout the solver passes
-    r = r0 + J @ q
-    X = A @ (w * (om2 * r - mu / (r * r))) - b - C @ q
+    X = _ribbon(q, r0, J, w, A, b, C, om2, mu)
     JT = np.empty((k, n))
     b_c, a_tr, f_c, v_c = np.empty(k), np.empty(k), np.empty(k), np.empty(k)
     _climbers(t, q, qd, m, seg, prof, kind, beta, wav, coef, end, geo, 0.0, JT, rc, rdot, b_c, a_tr, f_c, v_c)
@@ -146,7 +169,7 @@ def evaluate(t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef,
     S = Jc.T @ Z
     for c in range(k):
         S[c, c] += 1.0 / m[c]
-    qdd[:] = X - Z @ np.linalg.solve(S, Jc.T @ X)  # Woodbury: (M + Jc diag(m) Jc^T)^-1
+    qdd[:] = X - Z @ solve_small(S, Jc.T @ X)  # Woodbury: (M + Jc diag(m) Jc^T)^-1
     for c in range(k):
         F[c] = m[c] * (JT[c] @ qdd + a_tr[c] - f_c[c])
         P[c] = F[c] * b_c[c] * v_c[c]
@@ -161,8 +184,7 @@ def controlled_rhs_inplace(dy, t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind
     n, k = b.size, m.size
     om2, mu = geo[4], geo[5]
     q, qd = y[:n].copy(), y[n:2 * n].copy()
-    r = r0 + J @ q
-    X = A @ (w * (om2 * r - mu / (r * r))) - b - C @ q
+    X = _ribbon(q, r0, J, w, A, b, C, om2, mu)
     JT = np.empty((k, n))
     rc, rdot, b_c, a_tr, f_c, v_c = np.empty(k), np.empty(k), np.empty(k), np.empty(k), np.empty(k), np.empty(k)
     _climbers(t, q, qd, m, seg, prof, kind, beta, wav, coef, end, geo, on_b, JT, rc, rdot, b_c, a_tr, f_c, v_c)
@@ -173,8 +195,8 @@ def controlled_rhs_inplace(dy, t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind
     S = Jc.T @ Z
     for c in range(k):
         S[c, c] += 1.0 / m[c]
-    X = X - Z @ np.linalg.solve(S, Jc.T @ X)
-    zb = zb - Z @ np.linalg.solve(S, Jc.T @ zb)
+    X = X - Z @ solve_small(S, Jc.T @ X)
+    zb = zb - Z @ solve_small(S, Jc.T @ zb)
     Ta = X[n - 1] / zb[n - 1]
     Tref = law[0]
     for c in range(k):

@@ -35,7 +35,7 @@ from omegaconf import DictConfig
 from ..physics import climbers, planar_modes, transit_solve, transit_stress
 from ..physics.integrate import Trajectory
 from ..physics.planar import PlanarModel
-from ..physics.planar_solve import integrate_free
+from ..physics.planar_solve import diagnostics, integrate_free
 from ..physics.planar_transit import PlanarTransitSystem
 from ..physics.params import HOUR, KM
 from ..physics.statics import solve_equilibrium
@@ -154,8 +154,7 @@ def simulate_planar(cfg: DictConfig, build_model) -> xr.Dataset:
         q, qdot, t, energy, nfev = run.q, run.qdot, run.t, run.energy, run.nfev
         integrator = f"{run.integrator} (moving climbers)"
         segs = [system.segments(tt) for tt in t]
-        H = np.array([system.angular_momentum(tt, q[:, j], qdot[:, j], segs[j]) for j, tt in enumerate(t)])
-        F = np.array([system.anchor_force(tt, q[:, j], qdot[:, j], segs[j]) for j, tt in enumerate(t)])
+        H, F, Hc, kin = _integrals(run.integrator, pm, t, q, qdot, system, segs)
         work = run.work.sum(axis=0)
 
     else:
@@ -163,9 +162,7 @@ def simulate_planar(cfg: DictConfig, build_model) -> xr.Dataset:
         traj = integrate_free(pm, q0, v0, s.duration_h * HOUR, n_out, rtol=s.rtol, atol_m=s.atol_m,
                               backend=s.backend)
         q, qdot, t, nfev, integrator = traj.q, traj.qdot, traj.t, traj.nfev, traj.integrator
-        energy = np.array([pm.energy(q[:, j], qdot[:, j]) for j in range(t.size)])
-        H = np.array([pm.angular_momentum(q[:, j], qdot[:, j]) for j in range(t.size)])
-        F = np.array([pm.anchor_force(q[:, j], qdot[:, j]) for j in range(t.size)])
+        H, F, energy, kin = _integrals(integrator, pm, t, q, qdot)
         work = np.zeros(t.size)
     nb = base.n
     traj_x = Trajectory(t, q[:nb], qdot[:nb], nfev, integrator)
@@ -176,13 +173,13 @@ def simulate_planar(cfg: DictConfig, build_model) -> xr.Dataset:
     ds = ds.assign_coords(coord=("coord", pm.coord_names, {"long_name": "generalized coordinate"}))
     ds["q"] = _var(("time", "coord"), q.T / KM, "km", "generalized coordinates [x; y(; z)]")
     if transit:
-        ds = _add_climbers(ds, system, run, segs, eq.q)
+        ds = _add_climbers(ds, system, run, Hc, eq.q)
         ds.attrs.update(residual_libration(cfg, system, run))
     est = planar_modes.pendulum_estimates(base, eq.q)
     labels = list(modes.label)
     torque_int = np.concatenate([[0.0], np.cumsum(0.5 * np.diff(t) * (F[1:, 1] + F[:-1, 1]) * p.R)])
     dH = H - H[0]
-    kin = max(float(np.max([pm.kinetic(v) for v in qdot.T])), 1.0)
+    kin = max(float(np.max(kin)), 1.0)
     ds.attrs.update({
         "dynamics": "planar", "out_of_plane": int(pm.out_of_plane), "n_coordinates": int(pm.n),
         "pendulum_period_h": float(modes.period[labels.index("pendulum")] / HOUR),
@@ -263,9 +260,25 @@ def _planar_variables(pm: PlanarModel, q, t, H, F) -> dict:
     return out
 
 
-def _add_climbers(ds, system: PlanarTransitSystem, run, segs, q_eq) -> xr.Dataset:
-    Hc = np.array([system.climber_angular_momentum(tt, run.q[:, j], run.qdot[:, j], segs[j])
-                   for j, tt in enumerate(run.t)]).T
+def _integrals(integrator: str, pm: PlanarModel, t, q, qdot, system=None, segs=None):
+    """H (T,), the anchor's force (T, 3), with a transit the climbers' H_c (k, T) (else the Jacobi integral (T,))
+    and the kinetic energies (T,) at the samples: compiled (:func:`sepipe.physics.planar_solve.diagnostics`)
+    after a compiled integration, else per sample from the Python methods (FEM, ``sim.backend=scipy``)."""
+    if integrator.startswith("CyRK"):
+        kin, E, H, Hc, F = diagnostics(pm, t, q, qdot, system, segs)
+        return H, F, (E if system is None else Hc), kin
+    cols = [(tt, q[:, j], qdot[:, j]) for j, tt in enumerate(t)]
+    kin = np.array([pm.kinetic(v) for _, _, v in cols])
+    if system is None:
+        return (np.array([pm.angular_momentum(x, v) for _, x, v in cols]),
+                np.array([pm.anchor_force(x, v) for _, x, v in cols]),
+                np.array([pm.energy(x, v) for _, x, v in cols]), kin)
+    return (np.array([system.angular_momentum(*c, g) for c, g in zip(cols, segs)]),
+            np.array([system.anchor_force(*c, g) for c, g in zip(cols, segs)]),
+            np.array([system.climber_angular_momentum(*c, g) for c, g in zip(cols, segs)]).T, kin)
+
+
+def _add_climbers(ds, system: PlanarTransitSystem, run, Hc, q_eq) -> xr.Dataset:
     nb = system.model.base.n
     q_qs = transit_stress.quasi_static(system._lon, run.position, q_eq, t=run.t)
     ds = ds.assign({
