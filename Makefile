@@ -6,7 +6,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.sepipe-installed
 JOBS   ?= 2
 
-.PHONY: setup test test-all reproduce bench lint clean
+.PHONY: setup test test-all test-slurm reproduce bench lint clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -21,6 +21,22 @@ test: setup
 
 test-all: setup
 	$(PY) -m pytest -q
+
+# The tiny DAG through profiles/slurm on a real, throw-away single-node SLURM that the test starts and stops
+# (tests/slurm/, never part of `make test`). Needs root and Debian's slurm-wlm and munge, installed here with
+# apt-get only when their programs are missing; the test fails (never skips) when SLURM cannot start.
+SLURM_PROGRAMS := munged slurmctld slurmd sbatch squeue sinfo scontrol scancel srun
+SLURM_PACKAGES := slurm-wlm munge
+test-slurm: setup
+	@PATH="$$PATH:/usr/sbin:/sbin"; missing=""; \
+	for p in $(SLURM_PROGRAMS); do command -v $$p >/dev/null || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "test-slurm: not installed:$$missing; apt-get install $(SLURM_PACKAGES)"; \
+	  { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $(SLURM_PACKAGES) >/dev/null; } || \
+	  { echo "test-slurm: apt-get could not install $(SLURM_PACKAGES) (it needs root and Debian's archive);" \
+	      "install them, then run make test-slurm again" >&2; exit 1; }; \
+	fi
+	$(PY) -m pytest -q --durations=3 tests/slurm
 
 # An interrupted reproduction resumes: Ctrl-C leaves jobs Snakemake marks incomplete, which --rerun-incomplete
 # redoes (instead of stopping with IncompleteFilesException); a hard kill also leaves the folder's lock, which

@@ -8,6 +8,9 @@ import sepipe
 from sepipe.physics import assumed_modes, fem
 from sepipe.pipeline.parameters import to_params
 
+# a copy of the workflow and the Snakemake command in it (tests import them from here and from dag_checks)
+from dag_checks import copy_workflow, snakemake_command  # noqa: F401
+
 PRESETS = ("consistent", "thesis")
 
 
@@ -65,30 +68,3 @@ def dense(a):
 @pytest.fixture(scope="session")
 def to_dense():
     return dense
-
-
-def copy_workflow(dst):
-    """A fresh copy of the workflow (Snakefile, tiny config, conf, workflow, rules, src) in ``dst`` (created)."""
-    import shutil
-    from pathlib import Path
-
-    repo = Path(__file__).resolve().parents[1]
-    dst = Path(dst)
-    dst.mkdir(parents=True, exist_ok=True)
-    shutil.copy2(repo / "Snakefile", dst / "Snakefile")
-    shutil.copy2(repo / "tests" / "pipeline_tiny.yaml", dst / "pipeline_tiny.yaml")
-    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", "*.egg-info")
-    for folder in ("conf", "workflow", "rules", "src"):
-        shutil.copytree(repo / folder, dst / folder, ignore=ignore)
-    return dst
-
-
-def snakemake_command(work, *args):
-    """(argv, subprocess keywords) of ``python -m snakemake ARGS --configfile pipeline_tiny.yaml`` in ``work``."""
-    import os
-    import subprocess
-    import sys
-
-    env = dict(os.environ, SEPIPE_CONF_DIR=str(work / "conf"))
-    cmd = [sys.executable, "-m", "snakemake", *args, "--configfile", "pipeline_tiny.yaml"]
-    return cmd, dict(cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
