@@ -29,9 +29,24 @@ SIGNATURE = types.void(types.CPointer(types.float64), types.float64, types.CPoin
                        types.CPointer(types.float64))  # f(dy, t, y, args)
 
 
-def cfunc(fn):
-    """Compile ``fn(dy_ptr, t, y_ptr, args_ptr)`` as a C callback of CyRK's solver (cached on disk)."""
-    return numba.cfunc(SIGNATURE, cache=True)(fn)
+class _CFunc:
+    """A C callback compiled (or loaded from numba's disk cache) on first use of its ``address``, not at import:
+    a job that imports the kernels and never integrates pays nothing (each load is about 0.1 s)."""
+
+    def __init__(self, fn):
+        self.fn, self._compiled = fn, None
+        self.__doc__ = fn.__doc__
+
+    @property
+    def address(self) -> int:
+        if self._compiled is None:
+            self._compiled = numba.cfunc(SIGNATURE, cache=True)(self.fn)
+        return self._compiled.address
+
+
+def cfunc(fn) -> _CFunc:
+    """``fn(dy_ptr, t, y_ptr, args_ptr)`` as a C callback of CyRK's solver (cached on disk), compiled on first use."""
+    return _CFunc(fn)
 
 
 FIRST = 3  # offset of the first item: after the header (total length, len(y), clock address)
