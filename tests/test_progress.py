@@ -182,4 +182,4 @@ def test_sepipe_run_refuses_a_bad_setting_in_one_line_without_a_file(tmp_path):
     assert res.returncode == 2
     assert res.stderr.strip().splitlines() == [
         "sepipe-run: error: SEPIPE_PROGRESS: must be on, off or auto (or 1, 0, true, false); got 'maybe'"]
-    assert not list(tmp_path.iterdir()) or not (tmp_path / "x.nc").exists()
+    assert not (tmp_path / "x.nc").exists()

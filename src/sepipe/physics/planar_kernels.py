@@ -14,7 +14,7 @@ import numba
 import numpy as np
 
 from . import cyrk_c
-from .transit_kernels import jet
+from .transit_kernels import jet, unpack_rows
 
 
 @numba.njit(cache=True)
@@ -154,14 +154,5 @@ def rhs_c(dy_ptr, t, y_ptr, args_ptr):
     w, o = cyrk_c.vec(a, o)
     D, o = cyrk_c.mat(a, o)
     cel, o = cyrk_c.vec(a, o)
-    Minv, o = cyrk_c.mat(a, o)
-    m, o = cyrk_c.vec(a, o)
-    seg, o = cyrk_c.ints(a, o)
-    prof, o = cyrk_c.mat(a, o)
-    kind, o = cyrk_c.ints(a, o)
-    beta, o = cyrk_c.vec(a, o)
-    wav, o = cyrk_c.mat(a, o)
-    coef, o = cyrk_c.arr4(a, o)
-    end, o = cyrk_c.vec(a, o)
-    geo, o = cyrk_c.vec(a, o)
-    rhs_inplace(dy, t, y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo)
+    rows, _ = unpack_rows(a, o)
+    rhs_inplace(dy, t, y, r0, J, w, D, cel, *rows)

@@ -254,6 +254,15 @@ def unpack(a):
     A, o = cyrk_c.mat(a, o)
     b, o = cyrk_c.vec(a, o)
     C, o = cyrk_c.mat(a, o)
+    rows, o = unpack_rows(a, o)
+    return (r0, J, w, A, b, C) + rows, o
+
+
+@numba.njit(cache=True)
+def unpack_rows(a, o):
+    """From offset ``o`` of packed arguments, the tail every climber kernel shares (this module's and
+    :func:`sepipe.physics.planar_kernels.rhs_c`): Minv, the climbers (m, seg, prof) and the packed rows with
+    geo (kind, beta, wav, coef, end, geo); and the next offset."""
     Minv, o = cyrk_c.mat(a, o)
     m, o = cyrk_c.vec(a, o)
     seg, o = cyrk_c.ints(a, o)
@@ -264,7 +273,7 @@ def unpack(a):
     coef, o = cyrk_c.arr4(a, o)
     end, o = cyrk_c.vec(a, o)
     geo, o = cyrk_c.vec(a, o)
-    return (r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo), o
+    return (Minv, m, seg, prof, kind, beta, wav, coef, end, geo), o
 
 
 @cyrk_c.cfunc
