@@ -41,7 +41,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
-from . import clock
+from . import clock, forces
 from . import design
 from .model import Model
 
@@ -117,7 +117,7 @@ class ActuatorSystem:
         if site == "counterweight":
             self.shift = np.zeros(model.w.size)
             self.shift[_counterweight_point(model)] = 1.0
-        self.om2, self.mu = p.Omega**2, p.mu
+        self.fp = p.field
         ws = (model.w * self.shift)[ins]
         a = model.J[ins].T @ ws
         self.M = np.block([[model.M, a[:, None]], [a[None, :], np.array([[ws.sum()]])]])  # (AC2)
@@ -125,11 +125,11 @@ class ActuatorSystem:
         self.alpha = np.linalg.solve(model.M, a)
         self.residual_mass = float(ws.sum() - a @ self.alpha)  # kg, m_res of (AC11)
         r = model.r0 + model.J @ self.q_ref
-        wfp = model.w * self.shift * (self.om2 + 2.0 * self.mu / r**3)
+        wfp = model.w * self.shift * forces.radial_gradient_v(r, 0.0, self.fp)
         self.e, self.S = model.J.T @ wfp, float(wfp.sum())
         self.H = model.stiffness(self.q_ref)
         self.Z = impedance(p, 0.0 if site == "anchor" else p.L0)
-        self.F0 = -float(np.sum(model.w * self.shift * (self.om2 * r - self.mu / r**2)))
+        self.F0 = -float(np.sum(model.w * self.shift * forces.radial_v(r, 0.0, self.fp)))
         self.static_rise = self.S + float(self.e @ np.linalg.solve(self.H, self.e))  # N/m
         self.n = n
         self.set_gain(feedback.gain)
@@ -160,11 +160,11 @@ class ActuatorSystem:
         self.kappa = self.static_rise + self.c / self.fb.centering_s
 
     # --- the equations (AC2-AC11) ------------------------------------------------------------------------
-    def ribbon_forces(self, q, b):
+    def ribbon_forces(self, q, b, t: float = 0.0):
         """Generalized forces of the ribbon on (q, b) without the actuator (N), eqs. (AC2-AC3)."""
         m = self.model
         r = m.r0 + self.shift * b + m.J @ q
-        wf = m.w * (self.om2 * r - self.mu / r**2)
+        wf = m.w * forces.radial_v(r, t, self.fp)
         return np.append(m.J.T @ wf - m.g_el - m.K @ q, (self.shift * wf).sum())
 
     def forces(self, q, b):
@@ -202,7 +202,7 @@ class ActuatorSystem:
         n, n1, k = self.n, self.n + 1, self.lags
         q, b, bdot = y[:n], y[n], y[n1 + n]
         z = y[2 * n1:2 * n1 + k]
-        Q = self.ribbon_forces(q, b)
+        Q = self.ribbon_forces(q, b, t)
         Ta = float(Q[-1] - self.alpha @ Q[:-1])
         Tm = z[-1] if k else Ta
         v, u = self.command(b, Tm)
@@ -221,7 +221,7 @@ class ActuatorSystem:
         m, n1 = self.model, self.n + 1
         q, b, v = x[:self.n], x[self.n], x[n1:2 * n1]
         r = m.r0 + self.shift * b + m.J @ q
-        V = np.sum(m.w * (-self.mu / r - 0.5 * self.om2 * r**2)) + 0.5 * q @ (m.K @ q) + m.g_el @ q
+        V = np.sum(m.w * forces.potential_v(r, 0.0, self.fp)) + 0.5 * q @ (m.K @ q) + m.g_el @ q
         return float(0.5 * v @ (self.M @ v) + V)
 
     def static_shift(self, probe: str) -> float:
@@ -293,7 +293,7 @@ def simulate(system: ActuatorSystem, x0, t_eval, rtol: float = 1e-9, atol=1e-4, 
         law = np.array([system.F0, system.kappa, system.c, fb.max_rate_m_s, fb.max_stroke_m,
                         STROKE_ZONE * fb.max_stroke_m, system.lags / fb.delay_s if system.lags else 0.0])
         args = (c(m.r0), c(m.J), c(m.w), c(system.shift), c(m.K), c(m.g_el), c(Minv), c(system.alpha),
-                system.om2, system.mu, law, system.lags)
+                system.fp, law, system.lags)
         res = cyrk_c.solve(actuator_kernels.rhs_c, (t_eval[0], t_eval[-1]), y0, t_eval,
                            cyrk_c.pack(y0.size, *args), rtol, atol)
         X, ok = res.y, res.success

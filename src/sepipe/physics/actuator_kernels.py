@@ -2,7 +2,8 @@
 
 The same equations as :meth:`sepipe.physics.actuator.ActuatorSystem.rhs` with M_b^-1 precomputed: state
 y = (q, b, qdot, bdot, z_1..z_k, W) (m, m/s, N, J); ``shift`` the points b moves (AC1); ``law`` =
-(F_0, kappa, C, max rate, max stroke, stroke zone, k / tau) of eqs. (AC4-AC11). SI units. :func:`rhs_c` is the
+(F_0, kappa, C, max rate, max stroke, stroke zone, k / tau) of eqs. (AC4-AC11); ``fp`` the body-force field of
+:mod:`sepipe.physics.forces`. SI units. :func:`rhs_c` is the
 kernel as a C callback (:mod:`sepipe.physics.cyrk_c`).
 """
 from __future__ import annotations
@@ -10,20 +11,20 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from . import cyrk_c
+from . import cyrk_c, forces
 
 
 @numba.njit(cache=True)
-def rhs_inplace(dy, t, y, r0, J, w, shift, K, g_el, Minv, alpha, om2, mu, law, lags):
+def rhs_inplace(dy, t, y, r0, J, w, shift, K, g_el, Minv, alpha, fp, law, lags):
     """y' into ``dy``: (qdot, bdot, accelerations, sensor rates, F bdot)."""
     n = g_el.size
     n1 = n + 1
     q = y[:n].copy()
     b, bdot = y[n], y[n1 + n]
-    wf = J @ q  # r = r0 + shift b + J q, then wf = w (om2 r - mu / r^2): numpy's steps in one loop
+    wf = J @ q  # r = r0 + shift b + J q, then wf = w f(r): numpy's steps in one loop
     for p in range(wf.size):
         rp = (r0[p] + shift[p] * b) + wf[p]
-        wf[p] = w[p] * (om2 * rp - mu / (rp * rp))
+        wf[p] = w[p] * forces.radial(rp, t, fp)
     Q = np.empty(n1)
     Q[:n] = J.T @ wf
     Kq = K @ q
@@ -52,7 +53,7 @@ def rhs_inplace(dy, t, y, r0, J, w, shift, K, g_el, Minv, alpha, om2, mu, law, l
 @cyrk_c.cfunc
 def rhs_c(dy_ptr, t, y_ptr, args_ptr):
     """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.cyrk_c.solve`; arguments packed by
-    :func:`sepipe.physics.cyrk_c.pack` in its order (r0, J, w, shift, K, g_el, Minv, alpha, om2, mu, law, lags)."""
+    :func:`sepipe.physics.cyrk_c.pack` in its order (r0, J, w, shift, K, g_el, Minv, alpha, fp, law, lags)."""
     dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
     r0, o = cyrk_c.vec(a, cyrk_c.FIRST)
     J, o = cyrk_c.mat(a, o)
@@ -62,8 +63,7 @@ def rhs_c(dy_ptr, t, y_ptr, args_ptr):
     g_el, o = cyrk_c.vec(a, o)
     Minv, o = cyrk_c.mat(a, o)
     alpha, o = cyrk_c.vec(a, o)
-    om2, o = cyrk_c.scalar(a, o)
-    mu, o = cyrk_c.scalar(a, o)
+    fp, o = cyrk_c.vec(a, o)
     law, o = cyrk_c.vec(a, o)
     lags, o = cyrk_c.scalar(a, o)
-    rhs_inplace(dy, t, y, r0, J, w, shift, K, g_el, Minv, alpha, om2, mu, law, int(lags))
+    rhs_inplace(dy, t, y, r0, J, w, shift, K, g_el, Minv, alpha, fp, law, int(lags))

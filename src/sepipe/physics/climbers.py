@@ -25,7 +25,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from numpy.polynomial import legendre as npleg
 
-from . import bases, fem
+from . import bases, fem, forces
 from .model import Model
 from .params import Params
 from .transit import Transit
@@ -170,7 +170,7 @@ class TransitSystem:
         for tr in self.transits:
             if not (0.0 <= min(tr.start_m, tr.end_m) and max(tr.start_m, tr.end_m) <= L0 * (1 + 1e-12)):
                 raise ValueError(f"transit: start and end must lie in [0, {L0:g}] m, on the unstretched ribbon")
-        self.one, self.om2, self.mu = 1.0 + p.eps0, p.Omega**2, p.mu
+        self.one, self.fp = 1.0 + p.eps0, p.field
         if model.sparse:
             lu = spla.splu(model.M.tocsc())
             self.solve_M = lambda B: lu.solve(np.asarray(B))
@@ -208,8 +208,8 @@ class TransitSystem:
     def evaluate(self, t, q, qdot, segs):
         """qddot (n,) from (MC6), drive force F_c (N, MC8) and drive power P_c (W, MC9), each (k,)."""
         Jc, r, b, rdot, a_tr, v = self.kinematics(t, q, qdot, segs)
-        f = self.om2 * r - self.mu / r**2
-        Q = self.model.generalized_force(q) + Jc @ (self.m * (f - a_tr))
+        f = forces.radial_v(r, t, self.fp)
+        Q = self.model.generalized_force(q, t) + Jc @ (self.m * (f - a_tr))
         qddot = self._inverse_A(Jc, Q)
         F = self.m * (Jc.T @ qddot + a_tr - f)
         return qddot, F, F * b * v
@@ -229,12 +229,12 @@ class TransitSystem:
         """Rotating-frame energy E - const (J, MC10): ribbon T + V(q) - V(0), climbers' 1/2 m rdot^2 + m (U(r_c)
         - U(r0(start))), U(r) = -mu/r - Omega^2 r^2 / 2, differences formed without cancellation."""
         _, r, _, rdot, _, _ = self.kinematics(t, q, qdot, segs)
-        return float(self.model.energy(q, qdot) + self.climber_energy(r, rdot))
+        return float(self.model.energy(q, qdot) + self.climber_energy(r, rdot, t))
 
-    def climber_energy(self, r, rdot):
+    def climber_energy(self, r, rdot, t: float = 0.0):
         """sum_c m_c (rdot_c^2 / 2 + U(r_c) - U(r0(start_c))) (J) for radii r (m) and radial speeds (m/s), (k,)."""
         r_ref = self.model.params.R + self.one * np.array([tr.start_m for tr in self.transits])
-        dU = (r - r_ref) * (self.mu / (r * r_ref) - 0.5 * self.om2 * (r + r_ref))
+        dU = (r - r_ref) * forces.potential_slope_v(r_ref, np.asarray(r, dtype=float), t, self.fp)
         return float(np.sum(self.m * (0.5 * rdot**2 + dU)))
 
     def parked(self, positions, segs=None) -> Model:

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import forces
 from .actuator import STROKE_ZONE, ActuatorSystem
 from .climbers import Rows, TransitSystem
 from .model import Model
@@ -99,7 +100,7 @@ class ControlledTransit(TransitSystem):
         q = solve_equilibrium(parked, q_guess).q
         r = parked.r0 + parked.J @ q
         shift = np.concatenate([self.act.shift, np.full(len(positions), 1.0 if self.act.site == "anchor" else 0.0)])
-        return float(np.sum(shift * parked.w * (self.om2 * r - self.mu / r**2))), q
+        return float(np.sum(shift * parked.w * forces.radial_v(r, 0.0, self.fp))), q
 
     def _reference_table(self):
         self.T0 = -self.act.F0
@@ -144,8 +145,8 @@ class ControlledTransit(TransitSystem):
     def _solve(self, t, q, qdot, segs):
         """qddot, F_c, powers, and (F, T_a) at one state."""
         Jc, r, bc, rdot, a_tr, v = self.kinematics(t, q, qdot, segs)
-        f = self.om2 * r - self.mu / r**2
-        Q = self.model.generalized_force(q) + Jc @ (self.m * (f - a_tr))
+        f = forces.radial_v(r, t, self.fp)
+        Q = self.model.generalized_force(q, t) + Jc @ (self.m * (f - a_tr))
         Xz = self._inverse_A(Jc, np.column_stack([Q, self.e_b]))
         X, z = Xz[:, 0], Xz[:, 1]
         Ta = X[-1] / z[-1]

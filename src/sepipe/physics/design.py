@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import quad
 
+from . import forces
 from .params import Params
 
 
@@ -35,9 +36,10 @@ def taper_ratio(p: Params) -> float:
 
 
 def net_radial_acceleration(p: Params, r):
-    """Outward specific force of the rotating frame, Omega^2 r - mu / r^2 (m/s^2, eq. 4.2 per unit mass)."""
+    """Outward specific force of the rotating frame, Omega^2 r - mu / r^2 (m/s^2, eq. 4.2 per unit mass; with the
+    case's other forces of :mod:`sepipe.physics.forces`)."""
     r = np.asarray(r, dtype=float)
-    return p.Omega**2 * r - p.mu / r**2
+    return forces.radial_v(np.atleast_1d(r).ravel(), 0.0, p.field).reshape(r.shape)
 
 
 def counterweight_mass(p: Params, L: float | None = None) -> float:

@@ -10,7 +10,7 @@ import scipy.linalg as sla
 import scipy.sparse.linalg as spla
 from scipy.integrate import solve_ivp
 
-from . import clock
+from . import clock, forces
 from .model import Model
 
 Load = Callable[[float, np.ndarray], np.ndarray]  # (t, q) -> generalized force (N per unit q)
@@ -35,8 +35,7 @@ def make_rhs(model: Model, loads: tuple[Load, ...] = ()):
     Time-dependent loads (a moving climber, base motion) enter through ``loads``.
     """
     n = model.n
-    p = model.params
-    om2, mu = p.Omega**2, p.mu
+    fp = model.field
     r0, w, J = model.r0, model.w, model.J
     if model.sparse:
         lu = spla.splu(model.M.tocsc())
@@ -53,9 +52,9 @@ def make_rhs(model: Model, loads: tuple[Load, ...] = ()):
 
         def accel(t, q):
             if not loads:  # the same sums in one compiled call (kernels.fem_force)
-                return solve(fem_force(q, r0, w, om2, mu, g, *csr))
+                return solve(fem_force(t, q, r0, w, fp, g, *csr))
             r = r0 + Jx(q)
-            Q = JTx(w * (om2 * r - mu / r**2)) - g - Kx(q)
+            Q = JTx(w * forces.radial_v(r, t, fp)) - g - Kx(q)
             for load in loads:
                 Q = Q + load(t, q)
             return solve(Q)
@@ -67,7 +66,7 @@ def make_rhs(model: Model, loads: tuple[Load, ...] = ()):
 
         def accel(t, q):
             r = r0 + J @ q
-            a = A @ (w * (om2 * r - mu / r**2)) - b - C @ q
+            a = A @ (w * forces.radial_v(r, t, fp)) - b - C @ q
             for load in loads:
                 a = a + sla.cho_solve(cho, load(t, q))
             return a
@@ -118,9 +117,8 @@ def _compiled_args(model: Model):
     A = np.ascontiguousarray(sla.cho_solve(cho, model.J.T))
     b = sla.cho_solve(cho, model.g_el)
     C = np.ascontiguousarray(sla.cho_solve(cho, model.K))
-    p = model.params
     return (np.ascontiguousarray(model.r0), np.ascontiguousarray(model.J), np.ascontiguousarray(model.w),
-            A, b, C, p.Omega**2, p.mu)
+            A, b, C, model.field)
 
 
 def _integrate_cyrk(model: Model, y0, duration_s, t_eval, rtol, atol) -> Trajectory:

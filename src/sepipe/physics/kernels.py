@@ -1,7 +1,7 @@
 """Compiled right-hand side for the fast integration path (numba, cached on disk), used by CyRK.
 
-Same equations as :func:`sepipe.physics.integrate.make_rhs`: qddot = (M^-1 J^T) f(r) - M^-1 g - (M^-1 K) q with
-f = w (Omega^2 r - mu / r^2), r = r0 + J q (SI units). The kernel takes no function arguments, so numba
+Same equations as :func:`sepipe.physics.integrate.make_rhs`: qddot = (M^-1 J^T) (w f(r)) - M^-1 g - (M^-1 K) q with
+the body force f of :func:`sepipe.physics.forces.radial` (field ``fp``), r = r0 + J q (SI units). The kernel takes no function arguments, so numba
 caches it between processes (first compile a few seconds, later loads about 0.4 s). :func:`rhs_c` is the same
 kernel as a C callback (:mod:`sepipe.physics.cyrk_c`), which the integration uses. :func:`csr_matvec` is the
 sparse (FEM) right-hand side's matrix-vector product.
@@ -11,16 +11,18 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from . import cyrk_c
+from . import cyrk_c, forces
 
 
 @numba.njit(cache=True)
-def rhs_inplace(dy, t, y, r0, J, w, A, b, C, om2, mu):
+def rhs_inplace(dy, t, y, r0, J, w, A, b, C, fp):
     """Write y' into ``dy`` for the state y = [q, qdot] (m, m/s)."""
     n = b.size
     q = y[:n]
     r = r0 + J @ q
-    f = w * (om2 * r - mu / (r * r))
+    f = np.empty(r.size)
+    for p in range(r.size):
+        f[p] = w[p] * forces.radial(r[p], t, fp)
     dy[:n] = y[n:]
     dy[n:] = A @ f - b - C @ q
 
@@ -28,7 +30,7 @@ def rhs_inplace(dy, t, y, r0, J, w, A, b, C, om2, mu):
 @cyrk_c.cfunc
 def rhs_c(dy_ptr, t, y_ptr, args_ptr):
     """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.cyrk_c.solve`; arguments packed by
-    :func:`sepipe.physics.cyrk_c.pack` in the order r0, J, w, A, b, C, Omega^2, mu."""
+    :func:`sepipe.physics.cyrk_c.pack` in the order r0, J, w, A, b, C, fp."""
     dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
     r0, o = cyrk_c.vec(a, cyrk_c.FIRST)
     J, o = cyrk_c.mat(a, o)
@@ -36,9 +38,8 @@ def rhs_c(dy_ptr, t, y_ptr, args_ptr):
     A, o = cyrk_c.mat(a, o)
     b, o = cyrk_c.vec(a, o)
     C, o = cyrk_c.mat(a, o)
-    om2, o = cyrk_c.scalar(a, o)
-    mu, o = cyrk_c.scalar(a, o)
-    rhs_inplace(dy, t, y, r0, J, w, A, b, C, om2, mu)
+    fp, o = cyrk_c.vec(a, o)
+    rhs_inplace(dy, t, y, r0, J, w, A, b, C, fp)
 
 
 @numba.njit(cache=True)
@@ -56,14 +57,14 @@ def csr_matvec(indptr, indices, data, x):
 
 
 @numba.njit(cache=True)
-def fem_force(q, r0, w, om2, mu, g, Jp, Ji, Jd, Tp, Ti, Td, Kp, Ki, Kd):
-    """Q(q) = J^T (w (om2 r - mu / r^2)) - g - K q, r = r0 + J q, of a sparse (FEM) model with J, J^T, K in CSR
+def fem_force(t, q, r0, w, fp, g, Jp, Ji, Jd, Tp, Ti, Td, Kp, Ki, Kd):
+    """Q(q) = J^T (w f(r)) - g - K q, r = r0 + J q, f of :func:`sepipe.physics.forces.radial`, of a sparse (FEM) model with J, J^T, K in CSR
     (indptr, indices, data): the three :func:`csr_matvec` products and numpy's elementwise steps in one call, the
     same values bit for bit as integrate.make_rhs's Python composition of them."""
     r = csr_matvec(Jp, Ji, Jd, q)
     for p in range(r.size):
         rp = r0[p] + r[p]
-        r[p] = w[p] * (om2 * rp - mu / rp ** 2)
+        r[p] = w[p] * forces.radial(rp, t, fp)
     Q = csr_matvec(Tp, Ti, Td, r)
     Kq = csr_matvec(Kp, Ki, Kd, q)
     for i in range(Q.size):

@@ -14,7 +14,8 @@ The energies then are (SI, rotating frame, radial motion only)
     V_cent = sum_p w_p (-1/2 Omega^2 r_p^2),   the Omega r j part of (3.11)-(3.15)
     V_el   = 1/2 sum_e c_e eps_e^2 = 1/2 q^T K q + g^T q + const,                     (3.27)
 
-and Lagrange's equations (3.31)-(3.32) give  M qddot = Q(q) = J^T [w (Omega^2 r - mu/r^2)] - g - K q.
+and Lagrange's equations (3.31)-(3.32) give  M qddot = Q(q) = J^T [w f(r)] - g - K q, with the body force per unit
+mass f(r) = Omega^2 r - mu/r^2 (+ any force of :mod:`sepipe.physics.forces` that the case switches on).
 ``J_in`` holds the rows of the points that carry radial inertia: all of them except the climber when its
 inertia is switched off, as in the thesis (eq. 3.11 gives the climber no radial velocity).
 """
@@ -25,6 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
+from . import forces
 from .params import Params
 
 
@@ -67,27 +69,29 @@ class Model:
         """Radii r_p of all mass points (m)."""
         return self.r0 + self.J @ q
 
-    def generalized_force(self, q):
+    @property
+    def field(self) -> np.ndarray:
+        """The body-force field ``fp`` of the case (:mod:`sepipe.physics.forces`)."""
+        return self.params.field
+
+    def generalized_force(self, q, t: float = 0.0):
         """Q(q) = -dV/dq (N per unit q), the one nonlinear function of the model."""
         r = self.radii(q)
-        p = self.params
-        f = self.w * (p.Omega**2 * r - p.mu / r**2)
+        f = self.w * forces.radial_v(r, t, self.field)
         return self.J.T @ f - self.g_el - self.K @ q
 
-    def stiffness(self, q):
-        """Hessian of the potential, H(q) = K - J^T diag(w (Omega^2 + 2 mu / r^3)) J (N/m)."""
+    def stiffness(self, q, t: float = 0.0):
+        """Hessian of the potential, H(q) = K - J^T diag(w df/dr) J (N/m), df/dr = Omega^2 + 2 mu / r^3 (+ ...)."""
         r = self.radii(q)
-        p = self.params
-        return self.K - _gram(self.J, self.w * (p.Omega**2 + 2.0 * p.mu / r**3))
+        return self.K - _gram(self.J, self.w * forces.radial_gradient_v(r, t, self.field))
 
-    def potential(self, q):
+    def potential(self, q, t: float = 0.0):
         """V(q) - V(0) (J), evaluated from dr = J q so that no large terms cancel."""
-        p = self.params
         dr = self.J @ q
         r = self.r0 + dr
-        v_grav_cent = np.sum(self.w * dr * (p.mu / (r * self.r0) - 0.5 * p.Omega**2 * (r + self.r0)))
+        v_body = np.sum(self.w * dr * forces.potential_slope_v(self.r0, r, t, self.field))
         v_el = 0.5 * q @ (self.K @ q) + self.g_el @ q
-        return float(v_grav_cent + v_el)
+        return float(v_body + v_el)
 
     def energy(self, q, qdot):
         """Rotating-frame energy T + V(q) - V(0) (J), a constant of the motion (no explicit time)."""

@@ -29,6 +29,8 @@ class Params:
     m_s, m_c, m_e : station, counterweight, climber mass (kg). ``m_c`` already includes ``cw_scale``.
     d_e : climber position, unstretched material coordinate from the ground (m, thesis eq. 3.6).
     climber_inertia : keep the climber's radial kinetic energy (the thesis drops it, eq. 3.11).
+    j2, j2_radius : Earth's J2 zonal coefficient (-; 0 = a spherical Earth, the thesis) and its reference
+        radius (m); the force field :attr:`field` carries them (:mod:`sepipe.physics.forces`).
     """
 
     R: float
@@ -47,6 +49,15 @@ class Params:
     m_e: float = 0.0
     d_e: float = 0.0
     climber_inertia: bool = False
+    j2: float = 0.0
+    j2_radius: float = 6378136.3
+
+    @property
+    def field(self):
+        """The packed body-force field ``fp`` of :mod:`sepipe.physics.forces` (float64 vector)."""
+        from .forces import field
+
+        return field(self.Omega, self.mu, self.j2, self.j2_radius)
 
     @property
     def sigma(self) -> float:

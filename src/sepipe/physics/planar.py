@@ -10,7 +10,9 @@ component, so the mass points, the elastic samples and the mass matrix ``M`` are
 and Lagrange's equations (P3) in the rotating frame are, per component,
 
     M qddot = Q(q) + 2 Omega M [qydot; -qxdot; 0],
-    Q = J^T [w (Omega^2 (X, Y, 0) - mu r / |r|^3)] - D^T [N (a, b, c) / lambda].
+    Q = J^T [w g(X, Y, Z)] - D^T [N (a, b, c) / lambda],  g = Omega^2 (X, Y, 0) - mu r / |r|^3 (+ ...),
+
+g the body force of :func:`sepipe.physics.forces.accel3`.
 
 ``q = [qx; qy]`` (``out_of_plane=False``) or ``[qx; qy; qz]``, in m. With ``qy = qz = 0`` the forces are the
 longitudinal ones exactly; ``constrain_lateral=True`` holds ``y = z = 0`` (the along-track constraint force then
@@ -26,6 +28,7 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from . import forces
 from .model import Model
 
 COMPONENTS = ("x", "y", "z")
@@ -111,12 +114,10 @@ class PlanarModel:
         return np.array([a, b, c])
 
     # --- forces and the equations of motion (P3) --------------------------------------------------------
-    def body_accelerations(self, r) -> np.ndarray:
-        """Gravity plus centrifugal acceleration Omega^2 (X, Y, 0) - mu r / |r|^3 at positions r (3, P) (m/s^2)."""
-        p = self.params
-        g = -p.mu * r / np.sum(r * r, axis=0) ** 1.5
-        g[:2] += p.Omega**2 * r[:2]
-        return g
+    def body_accelerations(self, r, t: float = 0.0) -> np.ndarray:
+        """The body force per unit mass (:func:`sepipe.physics.forces.accel3`: gravity, centrifugal, ...) at
+        positions r (3, P) (m/s^2)."""
+        return forces.accel3_v(np.ascontiguousarray(r, dtype=float), t, self.params.field)
 
     def tensions(self, q) -> np.ndarray:
         """Axial force N_e = c_e (lambda_e - 1) at the elastic samples (N)."""
@@ -164,17 +165,13 @@ class PlanarModel:
         """V(q) - V(0) (J, P2), from differences so that no large terms cancel (P4)."""
         m, p = self.base, self.params
         r = self.positions(q)
-        dX = r[0] - m.r0
-        d2 = 2.0 * m.r0 * dX + dX**2 + r[1] ** 2 + r[2] ** 2  # |r|^2 - r0^2
-        rad = np.sqrt(m.r0**2 + d2)
-        v_grav = p.mu * d2 / (rad * m.r0 * (rad + m.r0))
-        v_cent = -0.5 * p.Omega**2 * (2.0 * m.r0 * dX + dX**2 + r[1] ** 2)
+        v_body = forces.potential3_change_v(m.r0, r[0] - m.r0, r[1], r[2], 0.0, p.field)
         s = self.stretch(q)
         a0 = 1.0 + p.eps0
         da = s[0] - a0
         dlam = (2.0 * a0 * da + da**2 + s[1] ** 2 + s[2] ** 2) / (np.sqrt(np.sum(s * s, axis=0)) + a0)
         v_el = 0.5 * np.sum(m.c_el * dlam * (dlam + 2.0 * p.eps0))
-        return float(np.sum(m.w * (v_grav + v_cent)) + v_el)
+        return float(np.sum(m.w * v_body) + v_el)
 
     def kinetic(self, qdot) -> float:
         """Relative kinetic energy 1/2 sum_components qdot^T M qdot (J)."""

@@ -13,6 +13,8 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from . import forces
+from .planar_kernels import FIELD, NF
 from .transit_kernels import jet
 
 
@@ -57,13 +59,6 @@ def _rows_dot(JT, Jc, x):
 
 
 @numba.njit(cache=True)
-def _accel(x, y, z, Om, mu):
-    """Omega^2 (X, Y, 0) - mu r / |r|^3 at one point (as PlanarModel.body_accelerations)."""
-    d = (x * x + y * y + z * z) ** 1.5
-    return -mu * x / d + Om * Om * x, -mu * y / d + Om * Om * y, -mu * z / d
-
-
-@numba.njit(cache=True)
 def diagnostics(Y, S, V, A, seg, r0, J, w, D, cel, Minv, M, inert, m, s_ref, kind, beta, wav, coef, end, geo, eps0,
                 QDD):
     """Per sample i of the states Y (n..., T), the climbers at S, V, A (k, T: position, speed, acceleration,
@@ -73,8 +68,9 @@ def diagnostics(Y, S, V, A, seg, r0, J, w, D, cel, Minv, M, inert, m, s_ref, kin
     ``kinetic``, ``energy``, ``angular_momentum``, ``climber_angular_momentum``, ``anchor_force`` (k = 0: the
     free ribbon), with numpy's order of sums and products: the same values bit for bit. ``QDD`` (n, T): the
     accelerations, if given (the free ribbon's from PlanarModel.acceleration's Cholesky solve), else (n, 0)."""
-    L01, L02, R, one, Om, mu = geo[0], geo[1], geo[2], geo[3], geo[4], geo[5]
-    nf, nb, T, k = int(geo[6]), Minv.shape[0], Y.shape[1], m.size
+    L01, L02, R, one, fp = geo[0], geo[1], geo[2], geo[3], geo[FIELD:]
+    Om, t = fp[forces.OMEGA], 0.0  # the integrals are those of a time-independent field
+    nf, nb, T, k = int(geo[NF]), Minv.shape[0], Y.shape[1], m.size
     n, P, E = nf * nb, r0.size, cel.size
     kin, energy, H, Hc, F = np.empty(T), np.empty(T), np.empty(T), np.empty((k, T)), np.empty((3, T))
     pos, vel, st, g = np.zeros((3, P)), np.zeros((3, P)), np.zeros((3, E)), np.zeros((3, P))
@@ -98,9 +94,8 @@ def diagnostics(Y, S, V, A, seg, r0, J, w, D, cel, Minv, M, inert, m, s_ref, kin
             dX = pos[0, p] - r0[p]
             d2 = 2.0 * r0[p] * dX + dX ** 2 + pos[1, p] ** 2 + pos[2, p] ** 2
             rad = np.sqrt(r0[p] ** 2 + d2)
-            tv[p] = w[p] * (mu * d2 / (rad * r0[p] * (rad + r0[p])) + -0.5 * Om ** 2 * (2.0 * r0[p] * dX + dX ** 2
-                                                                                         + pos[1, p] ** 2))
-            g[0, p], g[1, p], g[2, p] = _accel(pos[0, p], pos[1, p], pos[2, p], Om, mu)
+            tv[p] = w[p] * forces.potential3_change(r0[p], dX, pos[1, p], pos[2, p], t, fp)
+            g[0, p], g[1, p], g[2, p] = forces.accel3(pos[0, p], pos[1, p], pos[2, p], t, fp)
             if inert[p]:
                 t1[ni] = w[p] * (pos[0, p] * vel[1, p] - pos[1, p] * vel[0, p])
                 t2[ni] = w[p] * (pos[0, p] ** 2 + pos[1, p] ** 2)
@@ -141,14 +136,12 @@ def diagnostics(Y, S, V, A, seg, r0, J, w, D, cel, Minv, M, inert, m, s_ref, kin
             for d in range(3):
                 rdot[d, c] += v * rS[d, c]
                 ac[d, c] += A[c, i] * rS[d, c]
-            gc[0, c], gc[1, c], gc[2, c] = _accel(rc[0, c], rc[1, c], rc[2, c], Om, mu)
+            gc[0, c], gc[1, c], gc[2, c] = forces.accel3(rc[0, c], rc[1, c], rc[2, c], t, fp)
             fc[c, 0] = m[c] * (gc[0, c] - ac[0, c] - 2.0 * Om * -(v * rS[1, c]))
             fc[c, 1] = m[c] * (gc[1, c] - ac[1, c] - 2.0 * Om * (v * rS[0, c]))
             if nf == 3:
                 fc[c, 2] = m[c] * (gc[2, c] - ac[2, c] - 2.0 * Om * 0.0)
-            rad = np.sqrt(rc[0, c] ** 2 + rc[1, c] ** 2 + rc[2, c] ** 2)
-            dU = mu * (rad - s_ref[c]) / (rad * s_ref[c]) - 0.5 * Om ** 2 * (rc[0, c] ** 2 + rc[1, c] ** 2
-                                                                             - s_ref[c] ** 2)
+            dU = forces.potential3_change(s_ref[c], rc[0, c] - s_ref[c], rc[1, c], rc[2, c], t, fp)
             ec[c] = m[c] * (0.5 * (rdot[0, c] ** 2 + rdot[1, c] ** 2 + rdot[2, c] ** 2) + dU)
             Hc[c, i] = m[c] * (rc[0, c] * rdot[1, c] - rc[1, c] * rdot[0, c] + Om * (rc[0, c] ** 2 + rc[1, c] ** 2))
         if k > 0:

@@ -6,21 +6,24 @@ The same equations as :meth:`sepipe.physics.planar.PlanarModel.acceleration` (no
 of the climbers come from :func:`sepipe.physics.transit_kernels.jet` (the packed family of
 :func:`~sepipe.physics.transit_kernels.pack_rows`); within one integration interval every climber moves with
 constant acceleration, passed as ``prof[c] = (t_a, s_a, v_a, acc)``. ``geo`` packs the scalars
-``(L01, L02, R, 1 + eps0, Omega, mu, n_fields)``. State ``y = (q, qdot, W_1..W_k)``, q = [qx; qy(; qz)]. SI.
+``(L01, L02, R, 1 + eps0, n_fields)`` followed by the body-force field ``fp`` of :mod:`sepipe.physics.forces`
+(``geo[FIELD:]``). State ``y = (q, qdot, W_1..W_k)``, q = [qx; qy(; qz)]. SI.
 """
 from __future__ import annotations
 
 import numba
 import numpy as np
 
-from . import cyrk_c
+from . import cyrk_c, forces
 from .transit_kernels import jet, unpack_rows
+
+NF, FIELD = 4, 5  # geo[NF] = n_fields, geo[FIELD:] = fp
 
 
 @numba.njit(cache=True)
-def _forces(q, r0, J, w, D, cel, geo, nb, nf, Q):
+def _forces(t, q, r0, J, w, D, cel, geo, nb, nf, Q):
     """Q (nf, nb) = J^T [w g(r)] - D^T [N (a, b, c) / lambda] of the ribbon (P3) at q."""
-    one, Om, mu = geo[3], geo[4], geo[5]
+    one, fp = geo[3], geo[FIELD:]
     P = r0.size
     pos = np.zeros((3, P))
     for k in range(nf):
@@ -28,11 +31,8 @@ def _forces(q, r0, J, w, D, cel, geo, nb, nf, Q):
     pos[0] += r0
     f = np.empty((3, P))
     for i in range(P):
-        rr = pos[0, i] ** 2 + pos[1, i] ** 2 + pos[2, i] ** 2
-        g = mu / (rr * np.sqrt(rr))
-        f[0, i] = w[i] * (Om * Om - g) * pos[0, i]
-        f[1, i] = w[i] * (Om * Om - g) * pos[1, i]
-        f[2, i] = -w[i] * g * pos[2, i]
+        ax, ay, az = forces.accel3(pos[0, i], pos[1, i], pos[2, i], t, fp)
+        f[0, i], f[1, i], f[2, i] = w[i] * ax, w[i] * ay, w[i] * az
     E = cel.size
     s = np.zeros((3, E))
     for k in range(nf):
@@ -52,13 +52,13 @@ def _forces(q, r0, J, w, D, cel, geo, nb, nf, Q):
 def evaluate(t, y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, G, P, rad, F):
     """qddot (P12), the drives' generalized force G_c (N), power P_c (W), radius |r_c| (m) and force along
     the ribbon F_c = G_c / |r_S| (N) at (t, y); written into qdd (n,) and G, P, rad, F (k,)."""
-    L01, L02, R, one, Om, mu = geo[0], geo[1], geo[2], geo[3], geo[4], geo[5]
-    nf = int(geo[6])
+    L01, L02, R, one, fp = geo[0], geo[1], geo[2], geo[3], geo[FIELD:]
+    Om, nf = fp[forces.OMEGA], int(geo[NF])
     nb = Minv.shape[0]
     n, k = nf * nb, m.size
     q, qd = y[:n].copy(), y[n:2 * n].copy()
     Q = np.empty((nf, nb))
-    _forces(q, r0, J, w, D, cel, geo, nb, nf, Q)
+    _forces(t, q, r0, J, w, D, cel, geo, nb, nf, Q)
     JT = np.empty((k, nb))
     rc, rS, rdot, ac, gc = np.zeros((3, k)), np.zeros((3, k)), np.zeros((3, k)), np.zeros((3, k)), np.zeros((3, k))
     vc = np.empty(k)
@@ -79,12 +79,8 @@ def evaluate(t, y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, 
         for d in range(3):
             rdot[d, c] += v * rS[d, c]
             ac[d, c] += prof[c, 3] * rS[d, c]
-        rr = rc[0, c] ** 2 + rc[1, c] ** 2 + rc[2, c] ** 2
-        g = mu / (rr * np.sqrt(rr))
-        gc[0, c] = (Om * Om - g) * rc[0, c]
-        gc[1, c] = (Om * Om - g) * rc[1, c]
-        gc[2, c] = -g * rc[2, c]
-        rad[c] = np.sqrt(rr)
+        gc[0, c], gc[1, c], gc[2, c] = forces.accel3(rc[0, c], rc[1, c], rc[2, c], t, fp)
+        rad[c] = np.sqrt(rc[0, c] ** 2 + rc[1, c] ** 2 + rc[2, c] ** 2)
         vc[c] = v
         # m j [g - a_c - 2 Omega e_z x (s' r_S)]  (P12)
         fx = m[c] * (gc[0, c] - ac[0, c] + 2.0 * Om * v * rS[1, c])
@@ -121,7 +117,7 @@ def evaluate(t, y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, 
 @numba.njit(cache=True)
 def rhs_inplace(dy, t, y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo):
     """y' for y = (q, qdot, W) into ``dy``: (qdot, qddot, P)."""
-    n, k = int(geo[6]) * Minv.shape[0], m.size
+    n, k = int(geo[NF]) * Minv.shape[0], m.size
     qdd, G, P, rad, F = np.empty(n), np.empty(k), np.empty(k), np.empty(k), np.empty(k)
     evaluate(t, y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, G, P, rad, F)
     dy[:n] = y[n:2 * n]
@@ -132,7 +128,7 @@ def rhs_inplace(dy, t, y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav,
 @numba.njit(cache=True)
 def outputs(ts, Y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo):
     """F (force along the ribbon), P, |r_c| (3, k, len(ts)) at the samples ts (s) of the states Y."""
-    n, k = int(geo[6]) * Minv.shape[0], m.size
+    n, k = int(geo[NF]) * Minv.shape[0], m.size
     out = np.empty((3, k, ts.size))
     qdd, G, P, rad, F = np.empty(n), np.empty(k), np.empty(k), np.empty(k), np.empty(k)
     y = np.empty(Y.shape[0])

@@ -15,6 +15,7 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from . import forces
 from .model import Model, _gram
 
 LABELS = ("pendulum", "lateral", "longitudinal", "out_of_plane_pendulum", "out_of_plane")
@@ -44,9 +45,8 @@ def stiffness_blocks(model: Model, qx) -> dict[str, np.ndarray]:
     r = model.radii(qx)
     lam = 1.0 + p.eps0 + model.D @ qx
     geo = _gram(model.D, model.c_el * (lam - 1.0) / lam)
-    return {"xx": model.stiffness(qx),
-            "yy": geo - _gram(model.J, model.w * (p.Omega**2 - p.mu / r**3)),
-            "zz": geo + _gram(model.J, model.w * p.mu / r**3)}
+    yy, zz = forces.lateral_gradients_v(r, 0.0, p.field)  # the body force's lateral gradients on the x axis
+    return {"xx": model.stiffness(qx), "yy": geo - _gram(model.J, model.w * yy), "zz": geo - _gram(model.J, model.w * zz)}
 
 
 def _dense(A):
@@ -165,7 +165,7 @@ def rigid_pendulum_omega(model: Model, qx) -> float:
     r = model.radii(qx)
     d = r - p.R
     w = model.w
-    num = np.sum(w * p.R * d * (p.Omega**2 * r - p.mu / r**2) / r)
+    num = np.sum(w * p.R * d * forces.radial_v(r, 0.0, p.field) / r)  # in the plane every force here is central
     den = np.sum(w[model.inertial] * d[model.inertial] ** 2)
     return float(np.sqrt(num / den))
 

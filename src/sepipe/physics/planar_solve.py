@@ -30,7 +30,7 @@ def kernel_arrays(pm: PlanarModel, family=None) -> tuple:
     fixed = (c(m.r0), c(m.J), c(m.w), c(m.D), c(m.c_el), c(Minv))  # M of the inertial points is in Minv
     basis, N, first = family or ("sine", m.n // 2, 1)
     ratio = (p.R + p.L01 * (1.0 + p.eps0)) / p.R
-    geo = np.array([p.L01, p.L02, p.R, 1.0 + p.eps0, p.Omega, p.mu, float(pm.n_fields)])
+    geo = np.concatenate([[p.L01, p.L02, p.R, 1.0 + p.eps0, float(pm.n_fields)], p.field])  # planar_kernels.FIELD
     return fixed, tk.pack_rows(basis, N, first, ratio) + (geo,)
 
 

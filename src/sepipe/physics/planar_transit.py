@@ -25,6 +25,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as sla
 
+from . import forces
 from .climbers import Rows, TransitSystem
 from .planar import PlanarModel
 from .transit import Transit
@@ -41,7 +42,7 @@ class PlanarTransitSystem:
         self._lon = TransitSystem(pm.base, rows, transits, masses)
         self.model, self.rows, self.transits, self.m = pm, rows, self._lon.transits, self._lon.m
         p = pm.params
-        self.one, self.Om, self.mu = 1.0 + p.eps0, p.Omega, p.mu
+        self.one, self.Om = 1.0 + p.eps0, p.Omega
         if pm.base.sparse:
             raise ValueError("model.method: the planar transit needs an assumed-modes ribbon for now "
                              "(model.method=assumed_modes)")
@@ -141,8 +142,7 @@ class PlanarTransitSystem:
     def climber_energy_vectors(self, r, rdot):
         """sum_c m_c (|rdot_c|^2 / 2 + U(r_c) - U(r0(start_c))) (J), U = -mu/|r| - Omega^2 (X^2 + Y^2) / 2."""
         r_ref = self.model.params.R + self.one * np.array([tr.start_m for tr in self.transits])
-        rad = np.sqrt(np.sum(r * r, axis=0))
-        dU = self.mu * (rad - r_ref) / (rad * r_ref) - 0.5 * self.Om**2 * (r[0]**2 + r[1]**2 - r_ref**2)
+        dU = forces.potential3_change_v(r_ref, r[0] - r_ref, r[1], r[2], 0.0, self.model.params.field)
         return float(np.sum(self.m * (0.5 * np.sum(rdot * rdot, axis=0) + dU)))
 
     def energy(self, t, q, qdot, segs):

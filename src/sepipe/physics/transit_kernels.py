@@ -6,7 +6,9 @@ inside the kernel from a packed description (:func:`pack_rows`): per segment, ei
 (wavenumbers) or a Legendre series (coefficients of psi, d psi/d eta, d^2 psi/d eta^2 in P_0..P_D of
 x = 2 eta - 1) with the optional log-radius map eta(xi) of ``legendre_log``. Within one integration interval
 every climber moves with constant acceleration (the interval ends at every breakpoint of its profile), so its
-motion is passed as (t_a, s_a, v_a, acc): s(t) = s_a + v_a (t - t_a) + acc (t - t_a)^2 / 2. SI units.
+motion is passed as (t_a, s_a, v_a, acc): s(t) = s_a + v_a (t - t_a) + acc (t - t_a)^2 / 2. ``geo`` packs
+(L01, L02, R, 1 + eps0) and then the body-force field ``fp`` of :mod:`sepipe.physics.forces` (``geo[FIELD:]``).
+SI units.
 :func:`rhs_c` and :func:`controlled_rhs_c` are the kernels as C callbacks (:mod:`sepipe.physics.cyrk_c`).
 """
 from __future__ import annotations
@@ -15,9 +17,10 @@ import numba
 import numpy as np
 from numpy.polynomial import legendre as npleg
 
-from . import cyrk_c
+from . import cyrk_c, forces
 
 SINE, LEGENDRE = 0, 1
+FIELD = 4  # geo[FIELD:] is the force field fp
 
 
 def _legendre_series(n_modes: int, first: int, degree: int) -> np.ndarray:
@@ -116,13 +119,13 @@ def solve_small(S, x):
 
 
 @numba.njit(cache=True)
-def _ribbon(q, r0, J, w, A, b, C, om2, mu):
-    """X = A (w f(r)) - b - C q (MC6 without the climbers), r = r0 + J q, f = om2 r - mu / r^2; the elementwise
-    steps in one loop (numpy's arithmetic, no temporaries)."""
+def _ribbon(t, q, r0, J, w, A, b, C, fp):
+    """X = A (w f(r)) - b - C q (MC6 without the climbers), r = r0 + J q, f of :func:`sepipe.physics.forces.radial`;
+    the elementwise steps in one loop (numpy's arithmetic, no temporaries)."""
     r = J @ q
     for p in range(r.size):
         rp = r0[p] + r[p]
-        r[p] = w[p] * (om2 * rp - mu / (rp * rp))
+        r[p] = w[p] * forces.radial(rp, t, fp)
     X = A @ r
     Cq = C @ q
     for i in range(X.size):
@@ -134,7 +137,7 @@ def _ribbon(q, r0, J, w, A, b, C, om2, mu):
 def _climbers(t, q, qd, m, seg, prof, kind, beta, wav, coef, end, geo, on_b, JT, rc, rdot, b_c, a_tr, f_c, v_c):
     """Per climber at (t, q, qd): rows JT (k, n), r_c (MC2), b_c, rdot_c (MC3), a_c (MC5), f(r_c), s'. With
     n = 2N + 1 (a controlled ribbon, controlled_transit) the last row entry is ``on_b``."""
-    L01, L02, R, one, om2, mu = geo[0], geo[1], geo[2], geo[3], geo[4], geo[5]
+    L01, L02, R, one, fp = geo[0], geo[1], geo[2], geo[3], geo[FIELD:]
     N2 = 2 * end.size
     for c in range(m.size):
         tau = t - prof[c, 0]
@@ -148,18 +151,17 @@ def _climbers(t, q, qd, m, seg, prof, kind, beta, wav, coef, end, geo, on_b, JT,
         b_c[c] = one + dj @ q[:N2]
         rdot[c] = JT[c] @ qd + b_c[c] * v  # (MC3)
         a_tr[c] = 2.0 * v * (dj @ qd[:N2]) + v * v * (ddj @ q[:N2]) + b_c[c] * prof[c, 3]  # (MC5)
-        f_c[c] = om2 * rc[c] - mu / (rc[c] * rc[c])
+        f_c[c] = forces.radial(rc[c], t, fp)
         v_c[c] = v
 
 
 @numba.njit(cache=True)
 def evaluate(t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, F, P, rc, rdot):
     """qddot (MC6), drive force F (N, MC8), power P (W, MC9), radius r_c and rdot_c of every climber at (t, y);
-    written into qdd (n,) and F, P, rc, rdot (k,). geo = (L01, L02, R, 1 + eps0, Omega^2, mu)."""
+    written into qdd (n,) and F, P, rc, rdot (k,). geo = (L01, L02, R, 1 + eps0, *fp)."""
     n, k = b.size, m.size
-    om2, mu = geo[4], geo[5]
     q, qd = y[:n].copy(), y[n:2 * n].copy()  # contiguous, whatever layout the solver passes
-    X = _ribbon(q, r0, J, w, A, b, C, om2, mu)
+    X = _ribbon(t, q, r0, J, w, A, b, C, geo[FIELD:])
     JT = np.empty((k, n))
     b_c, a_tr, f_c, v_c = np.empty(k), np.empty(k), np.empty(k), np.empty(k)
     _climbers(t, q, qd, m, seg, prof, kind, beta, wav, coef, end, geo, 0.0, JT, rc, rdot, b_c, a_tr, f_c, v_c)
@@ -182,9 +184,8 @@ def controlled_rhs_inplace(dy, t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind
     (AC13-AC15): the augmented ribbon (n = 2N + 1, b last) with the actuator's force on b. ``law`` = (T_0, kappa,
     C, max rate, max stroke, stroke zone); ``ref_s``, ``ref_dT`` (k, n_ref): each climber's reference table."""
     n, k = b.size, m.size
-    om2, mu = geo[4], geo[5]
     q, qd = y[:n].copy(), y[n:2 * n].copy()
-    X = _ribbon(q, r0, J, w, A, b, C, om2, mu)
+    X = _ribbon(t, q, r0, J, w, A, b, C, geo[FIELD:])
     JT = np.empty((k, n))
     rc, rdot, b_c, a_tr, f_c, v_c = np.empty(k), np.empty(k), np.empty(k), np.empty(k), np.empty(k), np.empty(k)
     _climbers(t, q, qd, m, seg, prof, kind, beta, wav, coef, end, geo, on_b, JT, rc, rdot, b_c, a_tr, f_c, v_c)

@@ -117,7 +117,7 @@ class _Cyrk:
                       c(sla.cho_solve(cho, np.eye(model.n))), c(system.m))
         ratio = (p.R + p.L01 * system.one) / p.R
         self.packed = tk.pack_rows(basis, N, first, ratio) + (
-            np.array([p.L01, p.L02, p.R, system.one, system.om2, system.mu]),) + tuple(extra)
+            np.concatenate([[p.L01, p.L02, p.R, system.one], system.fp]),) + tuple(extra)
         self.name = f"CyRK {CyRK.__version__} DOP853 + numba {numba.__version__} RHS"
         self.kernel = tk.rhs_c  # rhs_inplace as a C callback (cyrk_c)
 
