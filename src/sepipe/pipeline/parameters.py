@@ -5,7 +5,7 @@ import math
 
 from omegaconf import DictConfig
 
-from ..physics import design
+from ..physics import design, forces
 from ..physics.params import HOUR, KM, TONNE, Params, geo_radius
 
 
@@ -62,7 +62,9 @@ def to_params(cfg: DictConfig) -> Params:
     """SI parameters of a case; m_c from eq. (2.13) when ``counterweight.mass_t`` is null, times scale."""
     b = _base(cfg)
     b.pop("L")
+    env = cfg.get("environment") or {}
     p = Params(**b, m_s=cfg.station.mass_t * TONNE, m_c=0.0, m_e=cfg.climber.mass_kg,
-               d_e=cfg.climber.position_km * KM, climber_inertia=bool(cfg.climber.radial_inertia))
+               d_e=cfg.climber.position_km * KM, climber_inertia=bool(cfg.climber.radial_inertia),
+               j2=forces.J2_EARTH if env.get("j2", False) else 0.0, j2_radius=forces.J2_RADIUS)
     m_c = design.counterweight_mass(p) if cfg.counterweight.mass_t is None else cfg.counterweight.mass_t * TONNE
     return p.with_(m_c=m_c * cfg.counterweight.scale)

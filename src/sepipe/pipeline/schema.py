@@ -170,6 +170,12 @@ class ControlConfig:
 
 
 @dataclass
+class EnvironmentConfig:
+    """Forces beyond the thesis' spherical Earth (sepipe.physics.forces), each off by default."""
+    j2: bool = False  # Earth's oblateness, the J2 zonal term (EGM2008 J2 and reference radius)
+
+
+@dataclass
 class SweepConfig:
     key: Optional[str] = None  # a dotted config key swept by the pipeline
     values: List[Any] = field(default_factory=list)
@@ -191,6 +197,7 @@ class Config:
     model: ModelConfig = field(default_factory=ModelConfig)
     sim: SimConfig = field(default_factory=SimConfig)
     control: ControlConfig = field(default_factory=ControlConfig)
+    environment: EnvironmentConfig = field(default_factory=EnvironmentConfig)
     sweep: SweepConfig = field(default_factory=SweepConfig)
 
 
