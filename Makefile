@@ -6,7 +6,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.sepipe-installed
 JOBS   ?= 2
 
-.PHONY: setup test test-all test-slurm reproduce bench lint clean
+.PHONY: setup test test-fast test-all test-slurm reproduce bench lint clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -16,11 +16,15 @@ $(STAMP): pyproject.toml
 
 setup: $(STAMP)
 
+# the full suite (what CI runs); test-fast: the development loop without the tests marked slow (tests/conftest.py:
+# the DAG, CLI, reduced-grid and long integration tests), at most 90 s on 2 cores with warm caches
 test: setup
+	$(PY) -m pytest -q
+
+test-fast: setup
 	$(PY) -m pytest -q -m "not slow"
 
-test-all: setup
-	$(PY) -m pytest -q
+test-all: test
 
 # The tiny DAG through profiles/slurm on a real, throw-away single-node SLURM that the test starts and stops
 # (tests/slurm/, never part of `make test`). Needs root and Debian's slurm-wlm and munge, installed here with

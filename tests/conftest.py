@@ -68,3 +68,19 @@ def dense(a):
 @pytest.fixture(scope="session")
 def to_dense():
     return dense
+
+
+# Test tiers. `make test` (CI) runs everything; `make test-fast` (the development loop, at most 90 s on 2 cores with
+# warm caches) runs `-m "not slow"`. Whole modules that start the DAG, `sepipe-run` processes or the reduced grid
+# are slow here, so that no test file needs its own marker line; long single tests carry @pytest.mark.slow.
+SLOW_MODULES = frozenset({
+    "test_pipeline", "test_reproduce_resume", "test_snakemake_report", "test_run_files", "test_reproducible",
+    "test_report", "test_cli", "test_cli_interrupts", "test_cli_output_paths", "test_progress", "test_transit_cases",
+    "test_transit_pipeline", "test_planar_pipeline", "test_cf_compliance", "test_runner", "test_crosscheck",
+})
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if item.module.__name__.rsplit(".", 1)[-1] in SLOW_MODULES:
+            item.add_marker(pytest.mark.slow)
