@@ -1,6 +1,7 @@
 """`make bench`: timings of the simulation, the modal solvers and the full reproduction.
 
-Prints one JSON record and appends it, with machine, date and commit, to docs/performance.md.
+Prints one JSON record and appends it, with machine, date, commit and load average, as one line to
+bench/history.jsonl (the history; docs/performance.md quotes the current figures).
 Never run by the tests. Usage: python bench/run_bench.py [--no-pipeline]
 """
 from __future__ import annotations
@@ -143,6 +144,7 @@ def main(argv=None) -> dict:
     args = ap.parse_args(argv)
     record = {
         "date": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%MZ"),
+        "load_1min": os.getloadavg()[0],  # other work on the machine when the bench started
         "commit": git_commit()[:12],
         "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
         "simulation_24h": [bench_simulation(n) for n in (5, 10, 20, 40)],
@@ -156,10 +158,8 @@ def main(argv=None) -> dict:
         record["pipeline"] = bench_pipeline()
     line = json.dumps(record)
     print(line)
-    perf = ROOT / "docs" / "performance.md"
-    with perf.open("a") as fh:
-        fh.write(f"\n### {record['date']} — commit {record['commit']} — {record['machine']}\n\n```json\n"
-                 f"{json.dumps(record, indent=1)}\n```\n")
+    with (ROOT / "bench" / "history.jsonl").open("a") as fh:
+        fh.write(json.dumps(record, sort_keys=True) + "\n")
     return record
 
 
