@@ -78,9 +78,16 @@ SLOW_MODULES = frozenset({
     "test_report", "test_cli", "test_cli_interrupts", "test_cli_output_paths", "test_progress", "test_transit_cases",
     "test_transit_pipeline", "test_planar_pipeline", "test_cf_compliance", "test_runner", "test_crosscheck",
 })
+# single tests of the fast modules that take more than about 4 s on a quiet core (measured with --durations)
+SLOW_TESTS = frozenset({
+    "test_a_transit_sees_j2_on_the_compiled_and_the_python_path", "test_station_response_matches_fem",
+    "test_legendre_bases_and_fem_agree", "test_independent_solver_runs_live",
+    "test_compiled_equals_python_for_two_climbers_crossing_the_station", "test_log_decrement_matches_the_eigen_damping",
+    "test_energy_changes_by_the_anchor_work", "test_compiled_and_python_paths_agree",
+})
 
 
 def pytest_collection_modifyitems(config, items):
     for item in items:
-        if item.module.__name__.rsplit(".", 1)[-1] in SLOW_MODULES:
+        if item.module.__name__.rsplit(".", 1)[-1] in SLOW_MODULES or item.originalname in SLOW_TESTS:
             item.add_marker(pytest.mark.slow)
