@@ -265,6 +265,16 @@ AnchorSystem = ActuatorSystem  # the name of the anchor-only first version
 BACKENDS = ("auto", "scipy", "cyrk")
 
 
+def compiled_args(system: ActuatorSystem) -> tuple:
+    """The arguments of :func:`sepipe.physics.actuator_kernels.rhs_inplace` after (dy, t, y), M_b^-1 precomputed."""
+    m, c, fb = system.model, np.ascontiguousarray, system.fb
+    Minv = sla.cho_solve(system.cho, np.eye(system.n + 1))
+    law = np.array([system.F0, system.kappa, system.c, fb.max_rate_m_s, fb.max_stroke_m,
+                    STROKE_ZONE * fb.max_stroke_m, system.lags / fb.delay_s if system.lags else 0.0])
+    return (c(m.r0), c(m.J), c(m.w), c(system.shift), c(m.K), c(m.g_el), c(Minv), c(system.alpha),
+            system.fp, law, system.lags)
+
+
 def simulate(system: ActuatorSystem, x0, t_eval, rtol: float = 1e-9, atol=1e-4, backend: str = "auto"):
     """Integrate x = (q, b, qdot, bdot, z) from ``x0`` with DOP853, the actuator's work W appended as the last
     row; returns (X (size + 1, len(t_eval)), RHS evaluations, integrator text). ``cyrk`` (``auto``) calls the
@@ -288,14 +298,8 @@ def simulate(system: ActuatorSystem, x0, t_eval, rtol: float = 1e-9, atol=1e-4, 
 
         from . import actuator_kernels, cyrk_c
 
-        m, c, fb = system.model, np.ascontiguousarray, system.fb
-        Minv = sla.cho_solve(system.cho, np.eye(system.n + 1))
-        law = np.array([system.F0, system.kappa, system.c, fb.max_rate_m_s, fb.max_stroke_m,
-                        STROKE_ZONE * fb.max_stroke_m, system.lags / fb.delay_s if system.lags else 0.0])
-        args = (c(m.r0), c(m.J), c(m.w), c(system.shift), c(m.K), c(m.g_el), c(Minv), c(system.alpha),
-                system.fp, law, system.lags)
         res = cyrk_c.solve(actuator_kernels.rhs_c, (t_eval[0], t_eval[-1]), y0, t_eval,
-                           cyrk_c.pack(y0.size, *args), rtol, atol)
+                           cyrk_c.pack(y0.size, *compiled_args(system)), rtol, atol)
         X, ok = res.y, res.success
         calls, name = int(12 * res.steps_taken), f"CyRK {CyRK.__version__} DOP853 + numba RHS"
     if not (ok and X.shape == (y0.size, t_eval.size) and np.all(np.isfinite(X))):

@@ -43,6 +43,17 @@ class _CFunc:
             self._compiled = numba.cfunc(SIGNATURE, cache=True)(self.fn)
         return self._compiled.address
 
+    def __call__(self, t: float, y, packed) -> np.ndarray:
+        """dy of the C callback at (t, y) with the :func:`pack`-ed arguments, called through ctypes as the solver
+        calls it: for tests that compare a compiled path, packing included, with its Python reference."""
+        self.address  # compile or load
+        y = np.ascontiguousarray(y, dtype=float)
+        packed = np.ascontiguousarray(packed, dtype=float)
+        dy = np.empty(int(packed[1]))
+        ptr = self._compiled.ctypes.argtypes[0]
+        self._compiled.ctypes(dy.ctypes.data_as(ptr), float(t), y.ctypes.data_as(ptr), packed.ctypes.data_as(ptr))
+        return dy
+
 
 def cfunc(fn) -> _CFunc:
     """``fn(dy_ptr, t, y_ptr, args_ptr)`` as a C callback of CyRK's solver (cached on disk), compiled on first use."""
