@@ -22,8 +22,8 @@ from pathlib import Path
 import numpy as np
 
 import sepipe
-from sepipe.physics.integrate import integrate
-from sepipe.physics.modal import linear_modes
+from sepipe.physics.longitudinal.integrate import integrate
+from sepipe.physics.longitudinal.modal import linear_modes
 from sepipe.pipeline.api import build_model
 from sepipe.pipeline.provenance import git_commit
 
@@ -70,8 +70,9 @@ def bench_modes(overrides: list[str]) -> dict:
 def bench_transit() -> dict:
     """Issue 10's target: a 1 t climber ground to GEO at 200 km/h (the thesis preset, about 7.4 days) at N = 10
     (sine), compiled path (sim.backend=auto), 10-minute samples; error of the station against rtol 1e-12."""
-    from sepipe.physics import climbers, transit_solve
-    from sepipe.physics.transit import Transit
+    from sepipe.physics.transit import climbers
+    from sepipe.physics.transit import solve as transit_solve
+    from sepipe.physics.transit.profile import Transit
     from sepipe.pipeline.parameters import to_params
 
     p = to_params(sepipe.compose(["constants=thesis"])).with_(m_e=0.0)

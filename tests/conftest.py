@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 import sepipe
-from sepipe.physics import assumed_modes, fem
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.discretization import fem
 from sepipe.pipeline.parameters import to_params
 
 # a copy of the workflow and the Snakemake command in it (tests import them from here and from dag_checks)

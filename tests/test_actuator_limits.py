@@ -7,8 +7,10 @@ import scipy.linalg as sla
 from scipy.optimize import newton
 
 import sepipe
-from sepipe.physics import actuator, assumed_modes, closed_loop
-from sepipe.physics.statics import solve_equilibrium
+from sepipe.physics.control import actuator
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.control import closed_loop
+from sepipe.physics.longitudinal.statics import solve_equilibrium
 from sepipe.pipeline.parameters import to_params
 
 DAY = 86400.0

@@ -9,8 +9,10 @@ import pytest
 from scipy.signal import find_peaks
 
 import sepipe
-from sepipe.physics import actuator as anchor, assumed_modes, closed_loop
-from sepipe.physics.statics import solve_equilibrium
+from sepipe.physics.control import actuator as anchor
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.control import closed_loop
+from sepipe.physics.longitudinal.statics import solve_equilibrium
 from sepipe.pipeline.parameters import to_params
 
 INDEPENDENT = Path(__file__).parent / "independent"

@@ -1,8 +1,8 @@
 """Shape-function families of the assumed modes (model.basis: sine | legendre | legendre_log).
 
-References (all computed here, independent of the assumed modes): linear FEM (sepipe.physics.fem,
+References (all computed here, independent of the assumed modes): linear FEM (sepipe.physics.discretization.fem,
 piecewise-linear hats) Richardson-extrapolated from 2000/4000 elements per segment (linear FEM converges as
-h^2: error ratio 1000->2000 vs 2000->4000 measured 4.000; the extrapolation matches sepipe.physics.shooting
+h^2: error ratio 1000->2000 vs 2000->4000 measured 4.000; the extrapolation matches sepipe.physics.longitudinal.shooting
 to 1.6e-11 and 4000/8000 to 2.3e-11), and a 24 h FEM run (200 elements, within 1.4e-5 of 1600 elements).
 
 Measured first-period errors vs that FEM reference, consistent preset, m_s = 200 t (table and command in
@@ -21,9 +21,11 @@ from hydra.errors import ConfigCompositionException
 from numpy.polynomial import legendre as npleg
 
 import sepipe
-from sepipe.physics import assumed_modes, bases, fem
-from sepipe.physics.modal import linear_modes
-from sepipe.physics.model import Model
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.discretization import bases
+from sepipe.physics.discretization import fem
+from sepipe.physics.longitudinal.modal import linear_modes
+from sepipe.physics.discretization.model import Model
 from sepipe.pipeline.parameters import to_params
 
 CONSISTENT = ["constants=consistent", "station.mass_t=200", "model.n_linear_modes=3"]
@@ -159,9 +161,9 @@ def test_default_quadrature_is_converged(p_consistent, basis, N):
 # --- convergence of the linear periods vs FEM ------------------------------------------------------------
 
 def test_fem_reference_is_converged(ref):
-    # Source: sepipe.physics.shooting (the linearised continuum ODE, nothing shared but Params) and the
+    # Source: sepipe.physics.longitudinal.shooting (the linearised continuum ODE, nothing shared but Params) and the
     # pinned values of tests/test_crosscheck.py (5.758440 / 2.122251 / 1.024164 h).
-    from sepipe.physics.shooting import shooting_periods
+    from sepipe.physics.longitudinal.shooting import shooting_periods
     sh = shooting_periods(to_params(sepipe.compose(CONSISTENT)), 3) / 3600.0
     np.testing.assert_allclose(ref, sh, rtol=1e-9)  # measured 1.6e-11
     np.testing.assert_allclose(ref, [5.758440, 2.122251, 1.024164], rtol=1e-6)

@@ -32,7 +32,7 @@ What is exact, and to which precision:
   the AM matrices equal the analytic Ritz matrices of the sine basis (integrals of sin/cos products in closed
   form), so the AM periods equal the Ritz eigenvalues to round-off; Rayleigh-Ritz makes them lower bounds of
   T_k, approaching it as 1/N.
-* Shooting (sepipe.physics.shooting) refuses the case: its precondition is that v = 0 be a static
+* Shooting (sepipe.physics.longitudinal.shooting) refuses the case: its precondition is that v = 0 be a static
   equilibrium of the taper (it divides by mu) and of the counterweight (m_c = 0 cannot hold the pre-tension).
   Its linearised operator (S4)-(S5) does not involve the equilibrium when mu = Omega = 0, so with the check
   bypassed it must, and does, reproduce T_k to round-off.
@@ -47,11 +47,14 @@ import pytest
 import scipy.linalg as sla
 from scipy.optimize import brentq
 
-from sepipe.physics import assumed_modes, design, fem, shooting
-from sepipe.physics.integrate import integrate
-from sepipe.physics.modal import linear_modes
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics import design
+from sepipe.physics.discretization import fem
+from sepipe.physics.longitudinal import shooting
+from sepipe.physics.longitudinal.integrate import integrate
+from sepipe.physics.longitudinal.modal import linear_modes
 from sepipe.physics.params import Params
-from sepipe.physics.statics import solve_equilibrium
+from sepipe.physics.longitudinal.statics import solve_equilibrium
 
 KM = 1e3
 R = 6378.0 * KM

@@ -1,14 +1,17 @@
-"""Issue 11, item 4: climbers on a controlled ribbon (physics/controlled_transit.py, docs/derivation.md 10,
+"""Issue 11, item 4: climbers on a controlled ribbon (physics/control/controlled_transit.py, docs/derivation.md 10,
 AC13-AC15): a parked climber against the actuator system with the climber as a point mass, the energy
 balance, the compiled path against the Python one, and the pipeline's keys."""
 import numpy as np
 import pytest
 
 import sepipe
-from sepipe.physics import actuator, assumed_modes, climbers, transit_solve
-from sepipe.physics.controlled_transit import ControlledTransit
-from sepipe.physics.statics import solve_equilibrium
-from sepipe.physics.transit import Transit
+from sepipe.physics.control import actuator
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.transit import climbers
+from sepipe.physics.transit import solve as transit_solve
+from sepipe.physics.control.controlled_transit import ControlledTransit
+from sepipe.physics.longitudinal.statics import solve_equilibrium
+from sepipe.physics.transit.profile import Transit
 from sepipe.pipeline.parameters import to_params
 
 DAY = 86400.0

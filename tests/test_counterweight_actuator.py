@@ -9,8 +9,10 @@ import numpy as np
 import pytest
 
 import sepipe
-from sepipe.physics import actuator, assumed_modes, closed_loop
-from sepipe.physics.statics import solve_equilibrium
+from sepipe.physics.control import actuator
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.control import closed_loop
+from sepipe.physics.longitudinal.statics import solve_equilibrium
 from sepipe.pipeline.parameters import to_params
 
 INDEPENDENT = Path(__file__).parent / "independent"

@@ -1,7 +1,7 @@
 """Three independent computations of the linear periods, and the thesis' matrix form (3.57)-(3.86).
 
-* assumed modes (global sines, eqs. 3.3-3.4) and linear FEM share :class:`sepipe.physics.model.Model`;
-* :mod:`sepipe.physics.shooting` integrates the linearised continuum ODE and shares nothing but Params.
+* assumed modes (global sines, eqs. 3.3-3.4) and linear FEM share :class:`sepipe.physics.discretization.model.Model`;
+* :mod:`sepipe.physics.longitudinal.shooting` integrates the linearised continuum ODE and shares nothing but Params.
 
 Measured (consistent preset, m_s = 200 t, command in docs/derivation.md "Verification"):
 shooting 5.758440 / 2.122251 / 1.024164 h; FEM 800 elements lower by 1.35e-6 / 7.8e-7 / 1.02e-6
@@ -15,9 +15,10 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
-from sepipe.physics import assumed_modes, fem
-from sepipe.physics.modal import linear_modes
-from sepipe.physics.shooting import equilibrium_defects, shooting_periods
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.discretization import fem
+from sepipe.physics.longitudinal.modal import linear_modes
+from sepipe.physics.longitudinal.shooting import equilibrium_defects, shooting_periods
 
 HOUR = 3600.0
 KM = 1e3

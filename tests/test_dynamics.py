@@ -18,11 +18,13 @@ from test_model import ContinuumEnergy  # tests/ is on sys.path (rootdir conftes
 
 import sepipe
 from sepipe.analysis import metrics
-from sepipe.physics import assumed_modes, fem, shooting
-from sepipe.physics import integrate as integrate_mod
-from sepipe.physics.integrate import integrate
-from sepipe.physics.modal import linear_modes
-from sepipe.physics.statics import force_scale, solve_equilibrium
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.discretization import fem
+from sepipe.physics.longitudinal import shooting
+from sepipe.physics.longitudinal import integrate as integrate_mod
+from sepipe.physics.longitudinal.integrate import integrate
+from sepipe.physics.longitudinal.modal import linear_modes
+from sepipe.physics.longitudinal.statics import force_scale, solve_equilibrium
 from sepipe.pipeline.api import build_model, initial_state
 
 KM = 1e3
@@ -47,7 +49,7 @@ def continuum_static(p):
 
     Independent of sepipe.physics (only the Params fields). Unstretched coordinate S, tension N, radius
     r = R + (1 + eps0) S + v, U'(r) = mu/r^2 - Omega^2 r; the static form of the continuum equations
-    (S1)-(S3) of sepipe.physics.shooting, i.e. the balance of a ribbon element and of the two point masses:
+    (S1)-(S3) of sepipe.physics.longitudinal.shooting, i.e. the balance of a ribbon element and of the two point masses:
         v' = N / (E A) - eps0,   N' = rho U'(r),   v(0) = 0,
         N(L01+) = N(L01-) + m_s U'(r_S),   N(L0) + m_c U'(r_C) = 0,
     with rho = gamma A, A = A_m exp F (eqs. 2.3-2.5). The ground tension N(0) is found with brentq.
@@ -328,7 +330,7 @@ def test_reported_solver_failure_raises(monkeypatch, mode):
 
 @pytest.mark.parametrize("mode", ["status", "nan"])
 def test_reported_cyrk_failure_raises(monkeypatch, mode):
-    from sepipe.physics import cyrk_c
+    from sepipe.physics.runtime import cyrk_c
 
     real = cyrk_c.solve
 

@@ -12,7 +12,7 @@ import pytest
 import sepipe
 from sepipe.physics import forces
 from sepipe.physics.params import HOUR
-from sepipe.physics.statics import solve_equilibrium
+from sepipe.physics.longitudinal.statics import solve_equilibrium
 from sepipe.pipeline.api import build_model
 
 MU, OMEGA = 3.9860044e14, 2.0 * np.pi / 86400.0

@@ -61,8 +61,8 @@ def test_imports_flow_one_way(path):
 
 def test_the_checker_sees_a_violation():
     """The import walk resolves relative imports: an upward import in a physics module would be found."""
-    found = imports(SRC / "physics" / "model.py", "from ..rendering import figures\nfrom . import params\n"
-                                                   "import pandas as pd\n")
+    found = imports(SRC / "physics" / "discretization" / "model.py",
+                    "from ...rendering import figures\nfrom .. import params\nimport pandas as pd\n")
     names = [n for n, _ in found]
     assert layer_of(names[0]) == "rendering" and "sepipe.physics.params" in names and "pandas" in names
 

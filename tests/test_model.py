@@ -1,4 +1,4 @@
-"""The discretized energy (sepipe.physics.model) in both bases, and parameter validation.
+"""The discretized energy (sepipe.physics.discretization.model) in both bases, and parameter validation.
 
 Independent reference: :class:`ContinuumEnergy` evaluates the energies of chapter 3 directly on the
 continuous displacement field that a state q describes (sines of eqs. 3.3-3.4, or the FEM hat
@@ -38,10 +38,11 @@ import pytest
 from scipy.integrate import quad
 
 import sepipe
-from sepipe.physics import assumed_modes, fem
-from sepipe.physics.integrate import integrate
-from sepipe.physics.modal import linear_modes
-from sepipe.physics.statics import solve_equilibrium
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.discretization import fem
+from sepipe.physics.longitudinal.integrate import integrate
+from sepipe.physics.longitudinal.modal import linear_modes
+from sepipe.physics.longitudinal.statics import solve_equilibrium
 
 KM = 1e3
 STEP = 10.0  # m

@@ -8,14 +8,24 @@ import numpy as np
 import pytest
 
 import sepipe
-from sepipe.physics import actuator, actuator_kernels, assumed_modes, climbers, cyrk_c, fem, integrate, kernels
-from sepipe.physics import planar_kernels, planar_solve, transit_kernels, transit_solve
-from sepipe.physics.actuator import ActuatorSystem, Feedback
-from sepipe.physics.controlled_transit import ControlledTransit
-from sepipe.physics.planar import PlanarModel
-from sepipe.physics.planar_transit import PlanarTransitSystem
-from sepipe.physics.statics import solve_equilibrium
-from sepipe.physics.transit import Transit
+from sepipe.physics.control import actuator
+from sepipe.physics.control import kernels as actuator_kernels
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.transit import climbers
+from sepipe.physics.runtime import cyrk_c
+from sepipe.physics.discretization import fem
+from sepipe.physics.longitudinal import integrate
+from sepipe.physics.longitudinal import kernels
+from sepipe.physics.planar import kernels as planar_kernels
+from sepipe.physics.planar import solve as planar_solve
+from sepipe.physics.transit import kernels as transit_kernels
+from sepipe.physics.transit import solve as transit_solve
+from sepipe.physics.control.actuator import ActuatorSystem, Feedback
+from sepipe.physics.control.controlled_transit import ControlledTransit
+from sepipe.physics.planar.model import PlanarModel
+from sepipe.physics.planar.transit import PlanarTransitSystem
+from sepipe.physics.longitudinal.statics import solve_equilibrium
+from sepipe.physics.transit.profile import Transit
 from sepipe.pipeline.parameters import to_params
 
 RNG = np.random.default_rng(7)

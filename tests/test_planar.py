@@ -1,4 +1,4 @@
-"""Planar model (physics/planar.py, planar_modes.py; docs/derivation.md section 11): the longitudinal special
+"""Planar model (physics/planar/model.py, planar_modes.py; docs/derivation.md section 11): the longitudinal special
 case, the Jacobi integral, the angular-momentum budget, and the linear modes against an independent
 continuum solver (tests/independent/planar_string_shooting.py, written without access to this code)."""
 from __future__ import annotations
@@ -11,10 +11,10 @@ import pytest
 from scipy.integrate import solve_ivp
 
 import sepipe
-from sepipe.physics import planar_modes as pmod
-from sepipe.physics.integrate import make_rhs
-from sepipe.physics.planar import PlanarModel
-from sepipe.physics.statics import solve_equilibrium
+from sepipe.physics.planar import modes as pmod
+from sepipe.physics.longitudinal.integrate import make_rhs
+from sepipe.physics.planar.model import PlanarModel
+from sepipe.physics.longitudinal.statics import solve_equilibrium
 from sepipe.pipeline.api import build_model
 
 HOUR = 3600.0
@@ -151,7 +151,7 @@ def test_rigid_pendulum_is_the_rayleigh_quotient_of_the_straight_shape():
     m, q_eq = _model("model.method=fem", "model.n_elements=60")
     K = pmod.stiffness_blocks(m, q_eq)["yy"]
     # nodal values of d(S) = r*(S) - R: the hats interpolate the linear reference exactly
-    from sepipe.physics import fem
+    from sepipe.physics.discretization import fem
     grid = fem.nodes(m.params, 60)
     Y = (1.0 + m.params.eps0) * grid[1:] + q_eq
     rq = (Y @ (K @ Y)) / (Y @ (m.M @ Y))

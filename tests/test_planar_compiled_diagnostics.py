@@ -14,14 +14,14 @@ import numpy as np
 import pytest
 
 import sepipe
-from sepipe.physics import transit_solve
-from sepipe.physics.climbers import rows_for
+from sepipe.physics.transit import solve as transit_solve
+from sepipe.physics.transit.climbers import rows_for
 from sepipe.physics.params import HOUR, KM
-from sepipe.physics.planar import PlanarModel
-from sepipe.physics.planar_solve import diagnostics, integrate_free
-from sepipe.physics.planar_transit import PlanarTransitSystem
-from sepipe.physics.statics import solve_equilibrium
-from sepipe.physics.transit import Transit
+from sepipe.physics.planar.model import PlanarModel
+from sepipe.physics.planar.solve import diagnostics, integrate_free
+from sepipe.physics.planar.transit import PlanarTransitSystem
+from sepipe.physics.longitudinal.statics import solve_equilibrium
+from sepipe.physics.transit.profile import Transit
 from sepipe.pipeline.api import build_model
 from sepipe.pipeline.parameters import to_params
 

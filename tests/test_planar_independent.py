@@ -1,4 +1,4 @@
-"""The planar transit (physics/planar_transit.py, compiled path) against an independent solver written without
+"""The planar transit (physics/planar/transit.py, compiled path) against an independent solver written without
 access to this code: tests/independent/planar_transit_fem.py, cubic Hermite finite elements in x and y, its own
 derivation of the climber's Lagrange equations (its mesh accuracy: 2.5 m in the station's along-track motion,
 1.3e-4 in the climber's angular momentum).
@@ -15,12 +15,12 @@ from pathlib import Path
 import numpy as np
 
 import sepipe
-from sepipe.physics import transit_solve
-from sepipe.physics.climbers import rows_for
-from sepipe.physics.planar import PlanarModel
-from sepipe.physics.planar_transit import PlanarTransitSystem
-from sepipe.physics.statics import solve_equilibrium
-from sepipe.physics.transit import Transit
+from sepipe.physics.transit import solve as transit_solve
+from sepipe.physics.transit.climbers import rows_for
+from sepipe.physics.planar.model import PlanarModel
+from sepipe.physics.planar.transit import PlanarTransitSystem
+from sepipe.physics.longitudinal.statics import solve_equilibrium
+from sepipe.physics.transit.profile import Transit
 from sepipe.pipeline.api import build_model
 
 REF = json.loads((Path(__file__).parent / "independent" / "planar_transit_fem.json").read_text())

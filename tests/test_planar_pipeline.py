@@ -6,9 +6,9 @@ import pytest
 import xarray as xr
 
 import sepipe
-from sepipe.physics.planar import PlanarModel
-from sepipe.physics.planar_solve import integrate_free
-from sepipe.physics.statics import solve_equilibrium
+from sepipe.physics.planar.model import PlanarModel
+from sepipe.physics.planar.solve import integrate_free
+from sepipe.physics.longitudinal.statics import solve_equilibrium
 from sepipe.pipeline.api import build_model
 from sepipe.pipeline.parameters import to_params
 

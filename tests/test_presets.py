@@ -12,8 +12,8 @@ import pytest
 
 import sepipe
 from sepipe.physics.params import SIDEREAL_DAY_H
-from sepipe.physics.shooting import shooting_periods
-from sepipe.physics.statics import force_scale
+from sepipe.physics.longitudinal.shooting import shooting_periods
+from sepipe.physics.longitudinal.statics import force_scale
 from sepipe.pipeline.parameters import to_params
 
 

@@ -1,6 +1,6 @@
 """The printed equations (3.57)-(3.86) of :mod:`sepipe.forensics` against the energy-derived model.
 
-With every typo switch off, the transcription must be the same system as :mod:`sepipe.physics.model` (the matrices
+With every typo switch off, the transcription must be the same system as :mod:`sepipe.physics.discretization.model` (the matrices
 to round-off, the 24 h run and the first period to ~1e-6); each switch must change something.
 """
 from __future__ import annotations
@@ -11,9 +11,9 @@ import pytest
 import sepipe
 from sepipe.analysis import metrics
 from sepipe import forensics as printed
-from sepipe.physics import assumed_modes
-from sepipe.physics.modal import linear_modes
-from sepipe.physics.statics import solve_equilibrium
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.longitudinal.modal import linear_modes
+from sepipe.physics.longitudinal.statics import solve_equilibrium
 from sepipe.pipeline.parameters import to_params
 
 

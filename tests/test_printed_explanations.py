@@ -18,9 +18,9 @@ from sepipe import forensics
 from sepipe.analysis import published
 from sepipe.forensics.explanations import (LITERAL_FAMILY, Explanation, default_explanations, explanation_scores,
                                            explanation_table, first_period_h, rigid_upper, stiffen_upper)
-from sepipe.physics import assumed_modes
+from sepipe.physics.discretization import assumed_modes
 from sepipe.physics.params import KM, TONNE
-from sepipe.physics.statics import solve_equilibrium
+from sepipe.physics.longitudinal.statics import solve_equilibrium
 from sepipe.rendering.report.printed import discrimination, explanations_markdown
 
 

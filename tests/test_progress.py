@@ -1,4 +1,4 @@
-"""Progress of long runs on stderr (issue 13, item 6): the clock the integrators write (sepipe.physics.clock),
+"""Progress of long runs on stderr (issue 13, item 6): the clock the integrators write (sepipe.physics.runtime.clock),
 sepipe.pipeline.progress and the reports of ``sepipe-run`` and the DAG's ``run_case``."""
 from __future__ import annotations
 
@@ -15,9 +15,9 @@ import pytest
 import xarray as xr
 
 from sepipe import build_model, compose, simulate
-from sepipe.physics import clock
+from sepipe.physics.runtime import clock
 from sepipe.pipeline import progress
-from sepipe.physics.integrate import integrate
+from sepipe.physics.longitudinal.integrate import integrate
 
 EXE = str(Path(sys.executable).with_name("sepipe-run"))
 

@@ -46,7 +46,7 @@ def test_fem_run_started_in_the_first_mode_is_bit_identical_across_processes(tmp
 
 
 def test_the_fixed_start_finds_the_same_modes_as_a_random_one(monkeypatch):
-    from sepipe.physics import modal
+    from sepipe.physics.longitudinal import modal
 
     cfg = sepipe.compose(["model.method=fem", "model.n_elements=200"])
     fixed = sepipe.modes(cfg).period.values

@@ -1,11 +1,14 @@
-"""Moving climbers (sepipe.physics.transit, sepipe.physics.climbers; docs/derivation.md section 9)."""
+"""Moving climbers (sepipe.physics.transit.profile, sepipe.physics.transit.climbers; docs/derivation.md section 9)."""
 import numpy as np
 import pytest
 
 import sepipe
-from sepipe.physics import assumed_modes, climbers, integrate, transit_solve
-from sepipe.physics.statics import solve_equilibrium
-from sepipe.physics.transit import Transit
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.transit import climbers
+from sepipe.physics.longitudinal import integrate
+from sepipe.physics.transit import solve as transit_solve
+from sepipe.physics.longitudinal.statics import solve_equilibrium
+from sepipe.physics.transit.profile import Transit
 from sepipe.pipeline.parameters import to_params
 
 N = 6

@@ -4,8 +4,12 @@ import numpy as np
 import pytest
 
 import sepipe
-from sepipe.physics import assumed_modes, climbers, fem, transit_kernels, transit_solve
-from sepipe.physics.transit import Transit
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.transit import climbers
+from sepipe.physics.discretization import fem
+from sepipe.physics.transit import kernels as transit_kernels
+from sepipe.physics.transit import solve as transit_solve
+from sepipe.physics.transit.profile import Transit
 from sepipe.pipeline.parameters import to_params
 
 

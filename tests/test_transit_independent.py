@@ -11,7 +11,7 @@ momentum form, 400 + 400 elements, written by another helper, not kept) gave -16
 -14691.63 m at 6 h: the two independent codes agree to 0.4 m.
 
 sepipe's side: the ribbon in the Legendre basis (N = 14) with the moving climber of
-:mod:`sepipe.physics.climbers`. A smooth global basis cannot follow the kink of the displacement under the
+:mod:`sepipe.physics.transit.climbers`. A smooth global basis cannot follow the kink of the displacement under the
 point load, so its station response is converged to a few metres only: at 3 h the Legendre N = 14,
 Legendre-in-ln-r N = 10 and N = 14 runs give -16046.1, -16047.5 and -16048.1 m (spread 2.0 m), at 6 h
 -14690.6, -14686.2 and -14683.5 m (spread 7.1 m). The tolerances below are that spread with a margin.
@@ -25,10 +25,12 @@ import numpy as np
 import pytest
 
 import sepipe
-from sepipe.physics import assumed_modes, climbers, transit_solve
-from sepipe.physics.modal import linear_modes
-from sepipe.physics.statics import solve_equilibrium
-from sepipe.physics.transit import Transit
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.transit import climbers
+from sepipe.physics.transit import solve as transit_solve
+from sepipe.physics.longitudinal.modal import linear_modes
+from sepipe.physics.longitudinal.statics import solve_equilibrium
+from sepipe.physics.transit.profile import Transit
 from sepipe.pipeline.parameters import to_params
 
 REF = json.loads((Path(__file__).parent / "independent" / "transit_hermite_summary.json").read_text())["results_fine"]

@@ -1,4 +1,4 @@
-"""Quasi-static states of a transit (sepipe.physics.transit_stress.quasi_static): the states interpolated in
+"""Quasi-static states of a transit (sepipe.physics.transit.stress.quasi_static): the states interpolated in
 time between the profile's events against one exact Newton solve per sample.
 
 The bound is 1e-6 m on every coordinate (the station's quasi-static displacement is one probe of them); the
@@ -9,10 +9,13 @@ import numpy as np
 import pytest
 
 import sepipe
-from sepipe.physics import assumed_modes, climbers, fem, transit_stress
+from sepipe.physics.discretization import assumed_modes
+from sepipe.physics.transit import climbers
+from sepipe.physics.discretization import fem
+from sepipe.physics.transit import stress as transit_stress
 from sepipe.physics.params import HOUR
-from sepipe.physics.statics import solve_equilibrium
-from sepipe.physics.transit import Transit
+from sepipe.physics.longitudinal.statics import solve_equilibrium
+from sepipe.physics.transit.profile import Transit
 from sepipe.pipeline.parameters import to_params
 
 TOL_M = 1e-6

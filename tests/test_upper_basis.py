@@ -1,5 +1,5 @@
 """The printed-index upper basis (model.upper_basis=printed_index, preset thesis_printed) is the thesis'
-section 3.3 read literally: two independent implementations, sepipe.physics.assumed_modes (from the energies, basis
+section 3.3 read literally: two independent implementations, sepipe.physics.discretization.assumed_modes (from the energies, basis
 switched) and sepipe.forensics (the printed nondimensional matrices, switch upper_index_literal), must agree."""
 import numpy as np
 import pytest

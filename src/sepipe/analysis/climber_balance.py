@@ -19,7 +19,7 @@ import pandas as pd
 
 from ..physics.design import counterweight_increment_ratio
 from ..physics.params import KM, TONNE
-from ..physics.statics import solve_equilibrium
+from ..physics.longitudinal.statics import solve_equilibrium
 from ..pipeline.api import build_model
 from ..pipeline.compose import compose
 from ..pipeline.parameters import to_params

@@ -1,5 +1,5 @@
 """The closed-loop modes of the controlled actuators against the gain and the sensor delay (issue 11, item 3):
-tidy tables for the report and the damping figure, from :func:`sepipe.physics.closed_loop.locus` on a case's
+tidy tables for the report and the damping figure, from :func:`sepipe.physics.control.closed_loop.locus` on a case's
 model (docs/derivation.md, 10, AC7 and AC12)."""
 from __future__ import annotations
 
@@ -8,9 +8,10 @@ import dataclasses
 import numpy as np
 import pandas as pd
 
-from ..physics import actuator, closed_loop
+from ..physics.control import actuator
+from ..physics.control import closed_loop
 from ..physics.params import HOUR
-from ..physics.statics import solve_equilibrium
+from ..physics.longitudinal.statics import solve_equilibrium
 from ..pipeline.api import build_model
 from ..pipeline.compose import compose
 from ..pipeline.control_run import feedback

@@ -1,7 +1,7 @@
 """The planar study's mode tables (rule compute_planar_modes): convergence of the planar periods in the
 resolution, and the in-plane and out-of-plane periods against the station and counterweight masses (thesis 5.2).
 
-Periods in hours; the labels of :mod:`sepipe.physics.planar_modes`. Every row is computed from a model composed
+Periods in hours; the labels of :mod:`sepipe.physics.planar.modes`. Every row is computed from a model composed
 from the given overrides (the study's preset and its first case) plus the row's own setting.
 """
 from __future__ import annotations
@@ -9,10 +9,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..physics import planar_modes as pmod
-from ..physics.modal import linear_modes
+from ..physics.planar import modes as pmod
+from ..physics.longitudinal.modal import linear_modes
 from ..physics.params import HOUR
-from ..physics.statics import solve_equilibrium
+from ..physics.longitudinal.statics import solve_equilibrium
 from ..pipeline.api import build_model
 from ..pipeline.compose import compose
 

@@ -22,9 +22,9 @@ import pandas as pd
 from scipy.optimize import brentq
 
 from ..physics.design import counterweight_increment_ratio, counterweight_mass, summary
-from ..physics.modal import linear_modes
+from ..physics.longitudinal.modal import linear_modes
 from ..physics.params import KM, SIDEREAL_DAY_H, TONNE, geo_radius
-from ..physics.statics import solve_equilibrium
+from ..physics.longitudinal.statics import solve_equilibrium
 from ..pipeline.api import build_model, simulate
 from ..pipeline.compose import compose
 from ..pipeline.parameters import to_params

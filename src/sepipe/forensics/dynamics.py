@@ -36,7 +36,7 @@ def simulate_printed(params: Params, n_modes: int = 5, typos: Iterable[str] = ()
         Output sampling (min).
     method, rtol, atol_m : str, float, float
         ``solve_ivp`` method and tolerances; ``atol_m`` is the absolute tolerance of a displacement in metres
-        (q tolerance atol_m / R; velocities atol_m 1e-2 s^-1 / (R Omega)), as in :func:`sepipe.physics.integrate`.
+        (q tolerance atol_m / R; velocities atol_m 1e-2 s^-1 / (R Omega)), as in :func:`sepipe.physics.longitudinal.integrate`.
     q0 : array, optional
         Initial nondimensional coordinates (default 0); the initial velocity is zero.
 

@@ -3,7 +3,7 @@
 The literal printed index (upper basis sin((j - 1/2) pi xi_2), j = N+1..2N, :data:`.hypotheses.LIT`) makes the
 upper ribbon nearly rigid and reproduces Tables 4.1 and 4.4. Other ways of stiffening the upper ribbon might
 do so too; this module measures them on the same published cases with the energy-derived model
-(:mod:`sepipe.physics.assumed_modes`), so that the report can say which published numbers tell them apart:
+(:mod:`sepipe.physics.discretization.assumed_modes`), so that the report can say which published numbers tell them apart:
 
 * ``printed index``: upper functions j = N+1..2N (moves with N; at N = 5 it is k = 6 below);
 * ``upper basis from k``: upper functions j = k..k+N-1 for a fixed k = 2..11;
@@ -17,7 +17,7 @@ do so too; this module measures them on the same published cases with the energy
 * ``reference``: the lowest basis j = 1..N (the derivation).
 
 Every case is the thesis preset, 24 h from rest (q = 0), N = 5, DOP853 rtol 1e-9, atol 1e-4 m (the
-defaults of ``sim``; :func:`sepipe.physics.integrate.integrate`'s compiled path), 2-min output:
+defaults of ``sim``; :func:`sepipe.physics.longitudinal.integrate.integrate`'s compiled path), 2-min output:
 T_s = :func:`sepipe.analysis.metrics.dominant_period` of the station displacement u_1H (h), A_s = half its
 peak-to-peak (km), A_up = half the peak-to-peak of the upper ribbon's end relative to the station,
 u_2(L02) - eps0 L02 (km), as in :func:`.hypotheses.measure`; T_1 = first linear period about the static
@@ -32,12 +32,12 @@ import pandas as pd
 
 from ..analysis import metrics, published
 from ..analysis.tables import deviation_pct
-from ..physics import assumed_modes
-from ..physics.integrate import integrate
-from ..physics.modal import linear_modes
-from ..physics.model import Model
+from ..physics.discretization import assumed_modes
+from ..physics.longitudinal.integrate import integrate
+from ..physics.longitudinal.modal import linear_modes
+from ..physics.discretization.model import Model
 from ..physics.params import HOUR, KM, TONNE, Params
-from ..physics.statics import solve_equilibrium
+from ..physics.longitudinal.statics import solve_equilibrium
 from .hypotheses import thesis_params
 
 N_PUBLISHED = published.CONVERGED_N  # the N of the published tables (section 4.1)

@@ -71,7 +71,7 @@ ODE45 = dict(method="RK45", rtol=1e-3, atol_m=1e-6 * 6378e3)  # ode45 RelTol 1e-
 def default_hypotheses() -> list[Hypothesis]:
     """Every hypothesis of docs/printed_equations.md, in table order."""
     f = frozenset
-    H = [Hypothesis("corrected (= sepipe.physics.model)", "reference")]
+    H = [Hypothesis("corrected (= sepipe.physics.discretization.model)", "reference")]
     H += [Hypothesis(k, "typo alone", f({k})) for k in TYPOS]
     H += [
         Hypothesis("all printed typos", "combination", PRINTED),
@@ -239,7 +239,7 @@ def forensic_table(base: Params | None = None) -> pd.DataFrame:
     """
     base = thesis_params() if base is None else base
     f = frozenset
-    hyps = [Hypothesis("corrected equations (= sepipe.physics.model)", "reference"),
+    hyps = [Hypothesis("corrected equations (= sepipe.physics.discretization.model)", "reference"),
             Hypothesis("literal upper index j = N+1..2N", "printed", f({LIT}))]
     res = [measure(h, base) for h in hyps]
     dm = offset_fit(res[1], base, hyps[1])

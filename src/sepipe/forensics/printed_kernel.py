@@ -11,7 +11,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from ..physics.planar_integrals import pairwise_sum
+from ..physics.planar.integrals import pairwise_sum
 
 
 @numba.njit(cache=True)

@@ -32,7 +32,7 @@ def report(hypotheses: list[Hypothesis] | None = None, search: bool = True) -> s
     f = frozenset
 
     # derived rows: a pure time-unit error of the corrected model; literal j + one fitted offset
-    ref = by_label.get("corrected (= sepipe.physics.model)")
+    ref = by_label.get("corrected (= sepipe.physics.discretization.model)")
     if ref is not None:
         c = best_time_scale(ref)
         res.append(measure(Hypothesis(f"corrected, time axis x {c:.3f} (fitted)", "fit", time_scale=c), base))

@@ -1,6 +1,6 @@
 """The thesis' nondimensional matrix equation (3.57) transcribed AS PRINTED, with one switch per typo.
 
-Forensic companion of :mod:`sepipe.physics.model`: instead of deriving the equations from the energies, this module
+Forensic companion of :mod:`sepipe.physics.discretization.model`: instead of deriving the equations from the energies, this module
 types in section 3.3 of the thesis term by term,
 
     M q'' + K q + F(q) = B                                                           (3.57)
@@ -18,7 +18,7 @@ rho_m = gamma A_m, gamma = sigma/(g h), sigma = E eps0, and the tapers F_1, F_2 
 
 Every place where the print is wrong or ambiguous is a named switch in :data:`TYPOS`; modelling choices
 and mistakes that are not in the print (mass terms dropped, ...) are in :data:`VARIANTS`. With no switch on,
-the equations are the correct ones and reproduce :mod:`sepipe.physics.model` to round-off (tests/test_printed.py).
+the equations are the correct ones and reproduce :mod:`sepipe.physics.discretization.model` to round-off (tests/test_printed.py).
 :data:`PRINTED` is the set of wrong symbols in single formulas (3.47, 3.66, 3.74, 3.84). The upper-block
 index ranges are a separate ambiguity: the print gives j = N+1..2N for the upper coordinates and writes
 phi_j(xi_2), (-1)^(j+1), pi^2 (i-1/2)(j-1/2) with that j; no switch means the intended local index j - N,
@@ -35,8 +35,8 @@ from typing import Iterable
 
 import numpy as np
 
-from ..physics.assumed_modes import default_quadrature
-from ..physics.model import gauss_points
+from ..physics.discretization.assumed_modes import default_quadrature
+from ..physics.discretization.model import gauss_points
 from ..physics.params import Params
 from .switches import _check_switches
 
@@ -182,7 +182,7 @@ def assemble(p: Params, n_modes: int = 5, typos: Iterable[str] = (), n_quad: int
     typos : iterable of str
         Names from :data:`TYPOS` and :data:`VARIANTS`; empty = the corrected equations.
     n_quad : int, optional
-        Gauss points per segment (default: as :mod:`sepipe.physics.assumed_modes`, for the largest wave number).
+        Gauss points per segment (default: as :mod:`sepipe.physics.discretization.assumed_modes`, for the largest wave number).
     """
     s = _check_switches(typos)
     if p.m_e > 0.0 and p.d_e > p.L01:

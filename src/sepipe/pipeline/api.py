@@ -8,13 +8,14 @@ import numpy as np
 import xarray as xr
 from omegaconf import DictConfig
 
-from ..physics import assumed_modes, fem
+from ..physics.discretization import assumed_modes
+from ..physics.discretization import fem
 from ..physics import design as _design
-from ..physics.initial import initial_state as physics_initial_state
-from ..physics.integrate import integrate
-from ..physics.model import Model
+from ..physics.longitudinal.initial import initial_state as physics_initial_state
+from ..physics.longitudinal.integrate import integrate
+from ..physics.discretization.model import Model
 from ..physics.params import HOUR, KM, Params
-from ..physics.statics import solve_equilibrium
+from ..physics.longitudinal.statics import solve_equilibrium
 from .control_run import simulate_control
 from .dataset import modes_dataset, run_dataset
 from .parameters import to_params
@@ -59,7 +60,7 @@ def modes(cfg: DictConfig) -> xr.Dataset:
 
 
 def initial_state(cfg: DictConfig, model: Model, eq_q: np.ndarray, mo) -> tuple[np.ndarray, np.ndarray]:
-    """Initial (q, qdot) of ``cfg.sim`` (:func:`sepipe.physics.initial.initial_state`, offset in km)."""
+    """Initial (q, qdot) of ``cfg.sim`` (:func:`sepipe.physics.longitudinal.initial.initial_state`, offset in km)."""
     s = cfg.sim
     first = None if mo is None else mo.shapes[:, 0]
     return physics_initial_state(model, eq_q, first, start=Initial(s.initial).value,

@@ -1,4 +1,4 @@
-"""A run with a controlled actuator (``control.actuator=anchor|counterweight``): :mod:`sepipe.physics.actuator`
+"""A run with a controlled actuator (``control.actuator=anchor|counterweight``): :mod:`sepipe.physics.control.actuator`
 on the configured discretization, as a dataset with the actuator's motion, force, power and work.
 
 Anchor: the ribbon's coordinates q are relative to the moving foot (the lifting of docs/derivation.md, 10), so
@@ -28,10 +28,11 @@ import numpy as np
 import xarray as xr
 from omegaconf import DictConfig
 
-from ..physics import actuator, closed_loop
-from ..physics.integrate import Trajectory
+from ..physics.control import actuator
+from ..physics.control import closed_loop
+from ..physics.longitudinal.integrate import Trajectory
 from ..physics.params import HOUR, KM
-from ..physics.statics import solve_equilibrium
+from ..physics.longitudinal.statics import solve_equilibrium
 from .dataset import _var, run_dataset
 from .schema import Actuator, ControlLaw
 from .stability import checked_modes
@@ -40,7 +41,7 @@ ANCHOR_ALIASES = ("displacement", "rate", "force", "power", "work")  # actuator_
 
 
 def feedback(cfg: DictConfig, gain: float | None = None) -> actuator.Feedback:
-    """The :class:`~sepipe.physics.actuator.Feedback` of ``cfg.control`` (``gain`` replaces a null one)."""
+    """The :class:`~sepipe.physics.control.actuator.Feedback` of ``cfg.control`` (``gain`` replaces a null one)."""
     c = cfg.control
     g = gain if c.gain is None else float(c.gain)
     return actuator.Feedback(ControlLaw(c.law).value, 1.0 if g is None else float(g),

@@ -5,7 +5,8 @@ import math
 
 from omegaconf import DictConfig
 
-from ..physics import design, forces
+from ..physics import design
+from ..physics import forces
 from ..physics.params import HOUR, KM, TONNE, Params, geo_radius
 
 

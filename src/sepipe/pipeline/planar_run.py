@@ -1,4 +1,4 @@
-"""Runs and modes of ``model.dynamics=planar`` (:mod:`sepipe.physics.planar`, docs/derivation.md section 11).
+"""Runs and modes of ``model.dynamics=planar`` (:mod:`sepipe.physics.planar.model`, docs/derivation.md section 11).
 
 A planar run has every variable of a longitudinal run (:func:`sepipe.pipeline.dataset.run_dataset`, the radial
 part, same names) and, in thesis units:
@@ -32,13 +32,16 @@ import scipy.sparse.linalg as spla
 import xarray as xr
 from omegaconf import DictConfig
 
-from ..physics import climbers, planar_modes, transit_solve, transit_stress
-from ..physics.integrate import Trajectory
-from ..physics.planar import PlanarModel
-from ..physics.planar_solve import diagnostics, integrate_free
-from ..physics.planar_transit import PlanarTransitSystem
+from ..physics.transit import climbers
+from ..physics.planar import modes as planar_modes
+from ..physics.transit import solve as transit_solve
+from ..physics.transit import stress as transit_stress
+from ..physics.longitudinal.integrate import Trajectory
+from ..physics.planar.model import PlanarModel
+from ..physics.planar.solve import diagnostics, integrate_free
+from ..physics.planar.transit import PlanarTransitSystem
 from ..physics.params import HOUR, KM
-from ..physics.statics import solve_equilibrium
+from ..physics.longitudinal.statics import solve_equilibrium
 from .dataset import _var, cf_coordinate, run_dataset
 from .parameters import to_params
 from .schema import Basis, Initial, Method, Motion, Shape
@@ -198,7 +201,7 @@ def simulate_planar(cfg: DictConfig, build_model) -> xr.Dataset:
 def residual_libration(cfg: DictConfig, system: PlanarTransitSystem, run) -> dict:
     """The free libration a transit leaves: the state at the first sample after the last arrival projected on
     the in-plane modes of the ribbon with the climbers parked where they arrived
-    (:func:`sepipe.physics.planar_modes.modal_amplitudes`). Attributes (degree):
+    (:func:`sepipe.physics.planar.modes.modal_amplitudes`). Attributes (degree):
     ``libration_residual_pendulum_deg`` / ``..._counterweight_deg``: the pendulum mode's libration amplitude at
     the station / counterweight; ``libration_residual_modes_deg``: the sum over the ``model.n_linear_modes``
     longest in-plane modes of their station libration amplitudes (a bound on the residual swing). NaN when the
@@ -262,7 +265,7 @@ def _planar_variables(pm: PlanarModel, q, t, H, F) -> dict:
 
 def _integrals(integrator: str, pm: PlanarModel, t, q, qdot, system=None, segs=None):
     """H (T,), the anchor's force (T, 3), with a transit the climbers' H_c (k, T) (else the Jacobi integral (T,))
-    and the kinetic energies (T,) at the samples: compiled (:func:`sepipe.physics.planar_solve.diagnostics`)
+    and the kinetic energies (T,) at the samples: compiled (:func:`sepipe.physics.planar.solve.diagnostics`)
     after a compiled integration, else per sample from the Python methods (FEM, ``sim.backend=scipy``)."""
     if integrator.startswith("CyRK"):
         kin, E, H, Hc, F = diagnostics(pm, t, q, qdot, system, segs)

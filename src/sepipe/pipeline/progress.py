@@ -1,6 +1,6 @@
 """Progress of long runs on stderr: simulated hours, rate and the time left.
 
-Every integrator writes the time it evaluates into :data:`sepipe.physics.clock.CLOCK` (no arithmetic changes,
+Every integrator writes the time it evaluates into :data:`sepipe.physics.runtime.clock.CLOCK` (no arithmetic changes,
 so a run's numbers are the same with or without a report). :class:`Report` is a daemon thread that reads the
 clock every few seconds and prints one line, from the first :data:`FIRST_S` seconds of wall time on (a short
 run prints nothing). The compiled solver
@@ -21,7 +21,7 @@ import threading
 import time
 from typing import TextIO
 
-from ..physics.clock import CLOCK
+from ..physics.runtime.clock import CLOCK
 
 FIRST_S = 3.0  # no line before this many seconds of wall time
 EVERY_S = 10.0  # then one line this often

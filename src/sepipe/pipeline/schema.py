@@ -27,18 +27,18 @@ class UpperBasis(str, Enum):
 
 class Basis(str, Enum):
     sine = "sine"  # sin((i - 1/2) pi xi), the thesis (eqs. 3.3-3.4)
-    legendre = "legendre"  # xi + integrated Legendre bubbles (sepipe.physics.bases; docs/derivation.md)
+    legendre = "legendre"  # xi + integrated Legendre bubbles (sepipe.physics.discretization.bases; docs/derivation.md)
     legendre_log = "legendre_log"  # the same polynomials in ln(r0), fastest convergence (same docs)
 
 
 class Dynamics(str, Enum):
     longitudinal = "longitudinal"  # radial motion only, the thesis (default)
-    planar = "planar"  # radial + along-track (+ out-of-plane) fields, Coriolis (sepipe.physics.planar)
+    planar = "planar"  # radial + along-track (+ out-of-plane) fields, Coriolis (sepipe.physics.planar.model)
 
 
 class Motion(str, Enum):
     static = "static"  # the thesis' climber at climber.position_km
-    transit = "transit"  # climbers moving from climber.start_km to climber.end_km (sepipe.physics.climbers)
+    transit = "transit"  # climbers moving from climber.start_km to climber.end_km (sepipe.physics.transit.climbers)
 
 
 class Place(str, Enum):
@@ -50,7 +50,7 @@ class Place(str, Enum):
 
 class Actuator(str, Enum):
     none = "none"  # no control (default)
-    anchor = "anchor"  # the ground end moves radially (sepipe.physics.actuator)
+    anchor = "anchor"  # the ground end moves radially (sepipe.physics.control.actuator)
     counterweight = "counterweight"  # a winch at the top moves the counterweight along the ribbon (same)
 
 
@@ -161,7 +161,7 @@ class ControlConfig:
     actuator: Actuator = Actuator.none
     law: ControlLaw = ControlLaw.tension
     # dimensionless; null: the gain of fastest first-mode decay, computed per run
-    # (sepipe.physics.closed_loop.optimal_gain)
+    # (sepipe.physics.control.closed_loop.optimal_gain)
     gain: Optional[float] = None
     max_stroke_km: float = 100.0  # travel the actuator has, +- from rest (enforced: the command ramps to 0, AC11)
     max_rate_m_s: float = 20.0  # winch speed it has (enforced: the command is clipped, AC11)

@@ -3,11 +3,11 @@ from __future__ import annotations
 
 from omegaconf import DictConfig
 
-from ..physics.modal import Modes, linear_modes
+from ..physics.longitudinal.modal import Modes, linear_modes
 
 
 def checked_modes(cfg: DictConfig, model, q_eq, n_modes: int | None) -> Modes:
-    """:func:`sepipe.physics.modal.linear_modes`; an unstable equilibrium (omega^2 <= 0) is a ValueError that
+    """:func:`sepipe.physics.longitudinal.modal.linear_modes`; an unstable equilibrium (omega^2 <= 0) is a ValueError that
     names the keys that make it so (a ribbon barely longer than the GEO altitude, a very heavy station)."""
     try:
         return linear_modes(model, q_eq, n_modes)

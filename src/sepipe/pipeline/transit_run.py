@@ -1,4 +1,4 @@
-"""A run with climbers in transit (``climber.motion=transit``): :mod:`sepipe.physics.climbers` on the
+"""A run with climbers in transit (``climber.motion=transit``): :mod:`sepipe.physics.transit.climbers` on the
 configured discretization, as a dataset with the climbers' motion, drive, energy and the ribbon's stress.
 
 Variables added to :func:`sepipe.pipeline.dataset.run_dataset`'s (thesis units): ``climber_position`` (km,
@@ -9,14 +9,14 @@ the equilibrium with the climbers held where they are at each time; the dynamic 
 is ``station_displacement - station_quasi_static``), and at N_SNAPSHOTS times ``stress_time`` (h):
 ``ribbon_stress`` (Pa) along (stress_time, s: unstretched coordinate, km) and its maximum ``max_stress``. The
 stress is the quasi-static part of a fine FEM ribbon plus this run's dynamic part
-(:mod:`sepipe.physics.transit_stress`: a smooth basis cannot carry the tension jump at a climber).
+(:mod:`sepipe.physics.transit.stress`: a smooth basis cannot carry the tension jump at a climber).
 Attributes: ``max_stress_Pa`` / ``min_stress_Pa`` (bounds over the run: the quasi-static extreme over the
 snapshots and the fine elements, plus / minus the largest dynamic stress over every sample), ``design_stress_Pa``
 (E eps0), ``stress_margin``, ``stress_exceeded`` and ``ribbon_slack`` (1 or 0: max above (1 + margin) E eps0,
 min <= 0), ``energy_balance_relative`` (max |E - E0 - W| / max |W|).
 
 With ``control.actuator`` = anchor | counterweight the climbers move on the controlled ribbon of
-:mod:`sepipe.physics.controlled_transit` (the law answers the oscillation about the climbers' quasi-static
+:mod:`sepipe.physics.control.controlled_transit` (the law answers the oscillation about the climbers' quasi-static
 state); the run then also has the actuator's variables and attributes of :mod:`sepipe.pipeline.control_run`,
 ``station_quasi_static`` includes the static effect of the actuator's displacement, and W includes its work.
 """
@@ -28,10 +28,14 @@ import numpy as np
 import xarray as xr
 from omegaconf import DictConfig
 
-from ..physics import climbers, controlled_transit, fem, transit_solve, transit_stress
-from ..physics.integrate import Trajectory
+from ..physics.transit import climbers
+from ..physics.control import controlled_transit
+from ..physics.discretization import fem
+from ..physics.transit import solve as transit_solve
+from ..physics.transit import stress as transit_stress
+from ..physics.longitudinal.integrate import Trajectory
 from ..physics.params import HOUR, KM
-from ..physics.statics import solve_equilibrium
+from ..physics.longitudinal.statics import solve_equilibrium
 from .dataset import _var, cf_coordinate, run_dataset
 from .parameters import to_params
 from . import control_run

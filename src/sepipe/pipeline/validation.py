@@ -4,9 +4,9 @@ from __future__ import annotations
 import numpy as np
 from omegaconf import DictConfig
 
-from ..physics.integrate import BACKENDS, CYRK_NEEDS
+from ..physics.longitudinal.integrate import BACKENDS, CYRK_NEEDS
 from ..physics.params import KM, check_range
-from ..physics.transit import Transit
+from ..physics.transit.profile import Transit
 from .parameters import geometry_checks, to_params, unstretched_length_km
 from .schema import SOLVERS, Actuator, Dynamics, Method, Motion, Place
 

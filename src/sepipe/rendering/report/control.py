@@ -9,7 +9,7 @@ caller read them from the files, :func:`sepipe.rendering.control_figures.with_ru
 locus of each actuator against its gain, the per-actuator optimal gains and the sensor-delay table of
 :mod:`sepipe.analysis.control_locus`; its wording is ``templates/control.md``. Every number in the text comes
 from these inputs, from the runs' control settings (``settings``; default: the most common value among the
-runs, else the schema's defaults) or from the model's constants (:mod:`sepipe.physics.actuator`). The verdict
+runs, else the schema's defaults) or from the model's constants (:mod:`sepipe.physics.control.actuator`). The verdict
 is decided here from the numbers, per actuator: each of its runs at the optimal gain, with an ideal sensor and
 the assumed limits, is compared with the free run of the same case and counterweight. A missing case, locus,
 gain table, delay table or free run gives a "not computed" line.
@@ -27,7 +27,7 @@ import numpy as np
 import pandas as pd
 
 from ...analysis.control_metrics import SETTLED_KM
-from ...physics.actuator import SENSOR_STAGES, STROKE_ZONE
+from ...physics.control.actuator import SENSOR_STAGES, STROKE_ZONE
 from ..markdown import fmt
 from .control_locus import (BARELY, CRITICAL, DELAY, LOCUS, MOVED, RESOLUTION,  # noqa: F401
                             _delay, _duration, _locus, _tau)

@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 
 from ...analysis.control_metrics import SETTLED_KM
-from ...physics.actuator import SENSOR_STAGES
+from ...physics.control.actuator import SENSOR_STAGES
 from ..markdown import fmt, md_table
 from .control_runs import GAIN_TOLERANCE, T, _num, _order, _settled
 from .prose import fill, join

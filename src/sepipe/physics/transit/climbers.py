@@ -1,7 +1,7 @@
 """Climbers moving along the ribbon with a prescribed s_c(t): equations of motion, drive force and energy.
 
 Derivation: docs/derivation.md, section 9 ("Moving climbers"), eqs. (MC1)-(MC12). The ribbon is a
-:class:`~sepipe.physics.model.Model` built **without** the climber point mass; each climber c (mass m_c, kg)
+:class:`~sepipe.physics.discretization.model.Model` built **without** the climber point mass; each climber c (mass m_c, kg)
 has the radius r_c = r0(s_c) + j(s_c) . q, r0(s) = R + (1 + eps0) s (MC2), with j(s) the J row of the
 discretization at the material coordinate s (:class:`Rows`). Lagrange's equations with s_c(t) prescribed,
 
@@ -11,7 +11,7 @@ discretization at the material coordinate s (:class:`Rows`). Lagrange's equation
 the drive force F_c = m_c (rddot_c - f(r_c)) (N, radial = along the ribbon, MC8), its power P_c = F_c b_c s'
 (W, MC9) and dE/dt = sum_c P_c for the rotating-frame energy E (MC10-MC11). Where j' jumps (the station for
 assumed modes, every node for FEM) the momentum is continuous and qdot jumps (MC12);
-:func:`sepipe.physics.transit_solve.simulate` splits the integration there and at the profile's breakpoints.
+:func:`sepipe.physics.transit.solve.simulate` splits the integration there and at the profile's breakpoints.
 SI units throughout.
 """
 from __future__ import annotations
@@ -25,10 +25,11 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from numpy.polynomial import legendre as npleg
 
-from . import bases, fem, forces
-from .model import Model
-from .params import Params
-from .transit import Transit
+from ..discretization import bases, fem
+from .. import forces
+from ..discretization.model import Model
+from ..params import Params
+from .profile import Transit
 
 
 # --- rows j(s), j'(s), j''(s) of the discretization ----------------------------------------------------
@@ -47,7 +48,7 @@ def _legendre_curvature_coefficients(n_modes: int, first: int) -> np.ndarray:
 
 
 def _legendre_curvatures(xi, n_modes: int, first: int = 1):
-    """d^2 psi_i / d xi^2 of :func:`sepipe.physics.bases.legendre_values`, shape (len(xi), N) (-)."""
+    """d^2 psi_i / d xi^2 of :func:`sepipe.physics.discretization.bases.legendre_values`, shape (len(xi), N) (-)."""
     xi = np.atleast_1d(np.asarray(xi, dtype=float))
     return np.atleast_2d(npleg.legval(2.0 * xi - 1.0, _legendre_curvature_coefficients(n_modes, first)).T)
 
@@ -89,7 +90,7 @@ class Rows:
 
 
 def assumed_modes_rows(p: Params, n_modes: int, upper_first: int = 1, basis: str = "sine") -> Rows:
-    """Rows of :func:`sepipe.physics.assumed_modes.build` (same family, N and upper_first) at any s in [0, L0].
+    """Rows of :func:`sepipe.physics.discretization.assumed_modes.build` (same family, N and upper_first) at any s in [0, L0].
 
     Piece 0 is the lower ribbon (s <= L01), piece 1 the upper ribbon: station row + upper field, eq. (3.9).
     """
@@ -117,7 +118,7 @@ def assumed_modes_rows(p: Params, n_modes: int, upper_first: int = 1, basis: str
 
 
 def fem_rows(p: Params, n_elements: int) -> Rows:
-    """Rows of :func:`sepipe.physics.fem.build`: linear hats, piece k = element k, j'' = 0 inside elements."""
+    """Rows of :func:`sepipe.physics.discretization.fem.build`: linear hats, piece k = element k, j'' = 0 inside elements."""
     grid = fem.nodes(p, n_elements)
     n = grid.size - 1
 
@@ -239,7 +240,7 @@ class TransitSystem:
 
     def parked(self, positions, segs=None) -> Model:
         """The ribbon with the climbers held at ``positions`` (m) as point masses (radial inertia included):
-        its equilibrium is the quasi-static state of the transit (:func:`sepipe.physics.statics.solve_equilibrium`)."""
+        its equilibrium is the quasi-static state of the transit (:func:`sepipe.physics.longitudinal.statics.solve_equilibrium`)."""
         m = self.model
         segs = [self.rows.segment(s) for s in positions] if segs is None else segs
         rows = np.array([self.rows.jet(s, g)[0] for s, g in zip(positions, segs)])

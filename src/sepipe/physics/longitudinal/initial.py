@@ -5,7 +5,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .model import Model
+from ..discretization.model import Model
 
 STARTS = ("rest", "equilibrium")
 SHAPES = ("static_load", "first_mode")

@@ -1,8 +1,8 @@
-"""Time integration of the moving-climber equations (MC6)-(MC12) of :mod:`sepipe.physics.climbers`.
+"""Time integration of the moving-climber equations (MC6)-(MC12) of :mod:`sepipe.physics.transit.climbers`.
 
 Two paths with the same interval splitting, jumps and outputs: ``scipy`` (``solve_ivp`` DOP853 calling
-:meth:`~sepipe.physics.climbers.TransitSystem.evaluate`, any discretization) and ``cyrk`` (CyRK's DOP853
-calling the numba kernel of :mod:`sepipe.physics.transit_kernels`; assumed modes). ``auto`` takes ``cyrk``
+:meth:`~sepipe.physics.transit.climbers.TransitSystem.evaluate`, any discretization) and ``cyrk`` (CyRK's DOP853
+calling the numba kernel of :mod:`sepipe.physics.transit.kernels`; assumed modes). ``auto`` takes ``cyrk``
 for assumed modes. SI units throughout.
 """
 from __future__ import annotations
@@ -13,7 +13,7 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.integrate import solve_ivp
 
-from . import clock
+from ..runtime import clock
 from .climbers import TransitSystem
 
 BACKENDS = ("auto", "scipy", "cyrk")
@@ -99,13 +99,13 @@ class _Scipy:
 
 class _Cyrk:
     """One interval with CyRK's DOP853 on the compiled kernel (assumed modes: dense M, packed rows), called as a
-    C callback (:mod:`sepipe.physics.cyrk_c`: the solution of ``pysolve_ivp`` without Python per call)."""
+    C callback (:mod:`sepipe.physics.runtime.cyrk_c`: the solution of ``pysolve_ivp`` without Python per call)."""
 
     def __init__(self, system: TransitSystem, family=None, extra: tuple = ()):
         import CyRK
         import numba
 
-        from . import transit_kernels as tk
+        from . import kernels as tk
 
         self.tk, self.system = tk, system
         model, p = system.model, system.model.params
@@ -143,7 +143,7 @@ class _Cyrk:
 
 
 class _CyrkControlled(_Cyrk):
-    """The compiled path of a controlled ribbon (:class:`~sepipe.physics.controlled_transit.ControlledTransit`):
+    """The compiled path of a controlled ribbon (:class:`~sepipe.physics.control.controlled_transit.ControlledTransit`):
     its kernel on the augmented ribbon, rows packed from the ribbon's family; outputs from the Python path."""
 
     def __init__(self, system):

@@ -7,7 +7,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .model import Model
+from ..discretization.model import Model
 
 
 @dataclass(frozen=True)

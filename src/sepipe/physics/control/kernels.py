@@ -1,17 +1,18 @@
 """Compiled right-hand side of the controlled ribbon (AC2-AC11) for CyRK's DOP853 (numba, cached).
 
-The same equations as :meth:`sepipe.physics.actuator.ActuatorSystem.rhs` with M_b^-1 precomputed: state
+The same equations as :meth:`sepipe.physics.control.actuator.ActuatorSystem.rhs` with M_b^-1 precomputed: state
 y = (q, b, qdot, bdot, z_1..z_k, W) (m, m/s, N, J); ``shift`` the points b moves (AC1); ``law`` =
 (F_0, kappa, C, max rate, max stroke, stroke zone, k / tau) of eqs. (AC4-AC11); ``fp`` the body-force field of
 :mod:`sepipe.physics.forces`. SI units. :func:`rhs_c` is the
-kernel as a C callback (:mod:`sepipe.physics.cyrk_c`).
+kernel as a C callback (:mod:`sepipe.physics.runtime.cyrk_c`).
 """
 from __future__ import annotations
 
 import numba
 import numpy as np
 
-from . import cyrk_c, forces
+from ..runtime import cyrk_c
+from .. import forces
 
 
 @numba.njit(cache=True)
@@ -52,8 +53,8 @@ def rhs_inplace(dy, t, y, r0, J, w, shift, K, g_el, Minv, alpha, fp, law, lags):
 
 @cyrk_c.cfunc
 def rhs_c(dy_ptr, t, y_ptr, args_ptr):
-    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.cyrk_c.solve`; arguments packed by
-    :func:`sepipe.physics.cyrk_c.pack` in its order (r0, J, w, shift, K, g_el, Minv, alpha, fp, law, lags)."""
+    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.runtime.cyrk_c.solve`; arguments packed by
+    :func:`sepipe.physics.runtime.cyrk_c.pack` in its order (r0, J, w, shift, K, g_el, Minv, alpha, fp, law, lags)."""
     dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
     r0, o = cyrk_c.vec(a, cyrk_c.FIRST)
     J, o = cyrk_c.mat(a, o)

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from .climbers import TransitSystem
-from .statics import solve_equilibrium
+from ..longitudinal.statics import solve_equilibrium
 
 
 QS_TOL_M = 1e-6  # interpolated quasi-static states: max |q error| (m) at the check nodes
@@ -30,7 +30,7 @@ def quasi_static(system: TransitSystem, positions: np.ndarray, q_start, t=None, 
 
     Without ``t``: one Newton solve per distinct column. With ``t`` (s, (nt,): the sample times of the
     columns, ``positions`` being the system's transit profiles there): between consecutive
-    :func:`~sepipe.physics.transit_solve.event_times` every climber's position is a polynomial in t on one
+    :func:`~sepipe.physics.transit.solve.event_times` every climber's position is a polynomial in t on one
     smooth piece of the rows, so q_qs(t) is smooth there and is interpolated in t on Chebyshev-Lobatto
     nodes (exact solves), the degree doubled from :data:`QS_FIRST_DEGREE` until the interpolant of degree n
     is within ``tol_m`` of the exact solves at the n new nodes of degree 2n (then the degree-2n interpolant
@@ -42,7 +42,7 @@ def quasi_static(system: TransitSystem, positions: np.ndarray, q_start, t=None, 
     q = np.asarray(q_start, dtype=float)
     if t is None:
         return _solved(system, positions, q)[0]
-    from .transit_solve import event_times
+    from .solve import event_times
 
     t = np.asarray(t, dtype=float)
     if t.shape != positions.shape[1:] or t.size < 2 or np.any(np.diff(t) <= 0.0) or not np.allclose(
@@ -130,11 +130,11 @@ def _barycentric(x, values, xs) -> np.ndarray:
 
 def slopes(system: TransitSystem, s) -> np.ndarray:
     """j'(s) (len(s), n) of the system's rows, each s inside its smooth piece (1/m per unit q); assumed modes
-    through the compiled rows of :mod:`sepipe.physics.transit_kernels` (equal to 1e-13)."""
+    through the compiled rows of :mod:`sepipe.physics.transit.kernels` (equal to 1e-13)."""
     rows, s = system.rows, np.asarray(s, dtype=float)
     if rows.family is None:
         return np.array([rows.jet(x, rows.segment(x))[1] for x in s])
-    from . import transit_kernels as tk
+    from . import kernels as tk
 
     p = system.model.params
     packed = tk.pack_rows(*rows.family, (p.R + p.L01 * system.one) / p.R)

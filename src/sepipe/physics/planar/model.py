@@ -1,7 +1,7 @@
 """The ribbon in the equatorial plane (and out of it): radial, along-track and out-of-plane displacements.
 
 Derivation: docs/derivation.md, section 11, eqs. (P1)-(P5). A :class:`PlanarModel` is built on any
-longitudinal :class:`~sepipe.physics.model.Model` (assumed modes or FEM) and uses its basis for every
+longitudinal :class:`~sepipe.physics.discretization.model.Model` (assumed modes or FEM) and uses its basis for every
 component, so the mass points, the elastic samples and the mass matrix ``M`` are the longitudinal ones:
 
     X_p = r0_p + J_p qx,   Y_p = J_p qy,   Z_p = J_p qz                                       (P1)
@@ -28,8 +28,8 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from . import forces
-from .model import Model
+from .. import forces
+from ..discretization.model import Model
 
 COMPONENTS = ("x", "y", "z")
 

@@ -1,6 +1,6 @@
 """Moving climbers on a controlled ribbon (docs/derivation.md, 10, eqs. AC13-AC15): the transit equations (MC6)-(MC12)
-of :mod:`sepipe.physics.climbers` on the ribbon augmented by the actuator's displacement b of
-:mod:`sepipe.physics.actuator`.
+of :mod:`sepipe.physics.transit.climbers` on the ribbon augmented by the actuator's displacement b of
+:mod:`sepipe.physics.control.actuator`.
 
 Augmented coordinates (AC13). The lifting r_p = r0_p + s_p b + J_p . q (AC1, AC1') is a discretization with one
 more coordinate: J_aug = [J, s], no strain from b (D_aug = [D, 0]), so M_aug = J_aug,in^T diag(w) J_aug,in is
@@ -27,11 +27,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import forces
+from .. import forces
 from .actuator import STROKE_ZONE, ActuatorSystem
-from .climbers import Rows, TransitSystem
-from .model import Model
-from .statics import solve_equilibrium
+from ..transit.climbers import Rows, TransitSystem
+from ..discretization.model import Model
+from ..longitudinal.statics import solve_equilibrium
 
 N_REFERENCE = 241  # parked positions per climber of the tabulated reference tension
 
@@ -56,11 +56,11 @@ def augmented_model(model: Model, shift: np.ndarray, site: str) -> Model:
 def augmented_rows(rows: Rows, on_b: float, p=None) -> Rows:
     """Climber rows of the augmented model: j gains ``on_b`` (1 at the anchor, 0 at the counterweight), j' and
     j'' a 0; no compiled integrator (``family`` None). With assumed modes and the parameters ``p`` the rows
-    come from the compiled row evaluator of :mod:`sepipe.physics.transit_kernels` (equal to the Python rows
+    come from the compiled row evaluator of :mod:`sepipe.physics.transit.kernels` (equal to the Python rows
     to 1.1e-13, tests/test_transit_compiled.py)."""
     base = rows.jet
     if rows.family is not None and p is not None:
-        from . import transit_kernels as tk
+        from ..transit import kernels as tk
 
         basis, N, first = rows.family
         packed = tk.pack_rows(basis, N, first, (p.R + p.L01 * (1.0 + p.eps0)) / p.R)
@@ -76,7 +76,7 @@ def augmented_rows(rows: Rows, on_b: float, p=None) -> Rows:
 
 
 class ControlledTransit(TransitSystem):
-    """Climbers on the ribbon of ``actuator`` (an :class:`~sepipe.physics.actuator.ActuatorSystem` about the
+    """Climbers on the ribbon of ``actuator`` (an :class:`~sepipe.physics.control.actuator.ActuatorSystem` about the
     climber-free equilibrium) under the law (AC14); state (q, b, qdot, bdot), works (climbers..., actuator)."""
 
     def __init__(self, actuator: ActuatorSystem, rows: Rows, transits, masses):
@@ -117,7 +117,7 @@ class ControlledTransit(TransitSystem):
             self.ref_dT.append(dT)
 
     def kernel_args(self) -> tuple:
-        """(on_b, law, ref_s, ref_dT) of :func:`sepipe.physics.transit_kernels.controlled_rhs_inplace`: the
+        """(on_b, law, ref_s, ref_dT) of :func:`sepipe.physics.transit.kernels.controlled_rhs_inplace`: the
         reference tables padded to one length (the last value repeated)."""
         a, fb = self.act, self.act.fb
         width = max(s.size for s in self.ref_s)

@@ -2,7 +2,7 @@
 
 The unknowns are nodal values of the displacement perturbation v(S) = u(S) - eps0 S along the whole
 unstretched ribbon S in [0, L01 + L02] (m), with v(0) = 0 at the ground and a node at the station (S = L01).
-The same energies as :mod:`sepipe.physics.model` are sampled with 3 Gauss points per element (consistent mass,
+The same energies as :mod:`sepipe.physics.discretization.model` are sampled with 3 Gauss points per element (consistent mass,
 nonlinear gravity and centrifugal terms at the Gauss points), so the only change from the assumed modes is
 the basis: piecewise-linear hats in place of global sines.
 """
@@ -11,9 +11,9 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from . import design
+from .. import design
 from .model import Model, gauss_points
-from .params import Params
+from ..params import Params
 
 
 def nodes(p: Params, n_elements: int) -> np.ndarray:

@@ -1,7 +1,7 @@
 """Assumed-modes discretization of thesis eqs. (3.1)-(3.4), in the sine basis of the thesis or another family.
 
 q = [a_1 .. a_N, b_1 .. b_N] (m);  u1 = eps0 s1 + sum a_i phi_i(s1/L01),  u2 = eps0 s2 + sum b_i phi_i(s2/L02).
-The functions phi_i come from :mod:`sepipe.physics.bases` (``basis``, config key ``model.basis``):
+The functions phi_i come from :mod:`sepipe.physics.discretization.bases` (``basis``, config key ``model.basis``):
 
 * ``sine`` (default, the thesis): phi_i(xi) = sin((i - 1/2) pi xi), so phi_i(1) = (-1)^(i+1);
 * ``legendre``: phi_1 = xi and integrated Legendre bubbles phi_k, k >= 2, which vanish at both ends, so
@@ -27,9 +27,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import bases, design
+from . import bases
+from .. import design
 from .model import Model, gauss_points
-from .params import Params
+from ..params import Params
 
 
 def default_quadrature(n_modes: int) -> int:
@@ -113,7 +114,7 @@ def climber_row(p: Params, N: int, upper_first: int = 1, basis: str = "sine") ->
 
 
 def segments(p: Params, basis: str = "sine") -> tuple[bases.SegmentBasis, bases.SegmentBasis]:
-    """The family ``basis`` on the lower and upper segments (:func:`sepipe.physics.bases.segments`), given the
+    """The family ``basis`` on the lower and upper segments (:func:`sepipe.physics.discretization.bases.segments`), given the
     reference radii (m) of the ground R, the station R + (1 + eps0) L01 and the counterweight R + (1 + eps0) L0."""
     one = 1.0 + p.eps0
     return bases.segments(basis, p.R, p.R + p.L01 * one, p.R + p.L0 * one)

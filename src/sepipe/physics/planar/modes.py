@@ -15,8 +15,8 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from . import forces
-from .model import Model, _gram
+from .. import forces
+from ..discretization.model import Model, _gram
 
 LABELS = ("pendulum", "lateral", "longitudinal", "out_of_plane_pendulum", "out_of_plane")
 

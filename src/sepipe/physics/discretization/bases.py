@@ -1,4 +1,4 @@
-"""Shape-function families of the assumed-modes discretization (:mod:`sepipe.physics.assumed_modes`).
+"""Shape-function families of the assumed-modes discretization (:mod:`sepipe.physics.discretization.assumed_modes`).
 
 Each segment of the ribbon (lower: ground xi = 0 fixed, station xi = 1; upper: displacement relative to the
 station, station xi = 0 to counterweight xi = 1) carries N functions of the local coordinate xi = s / L0k

@@ -1,7 +1,7 @@
 """The time an integrator is at, for the progress report of long runs (:mod:`sepipe.pipeline.progress`).
 
 Every integrator writes the time (s) it evaluates into :data:`CLOCK`: the compiled right-hand sides through the
-address :func:`address` that :func:`sepipe.physics.cyrk_c.pack` puts in their packed arguments, the Python
+address :func:`address` that :func:`sepipe.physics.runtime.cyrk_c.pack` puts in their packed arguments, the Python
 ones through :func:`tracked`, and each solver's end through :func:`reached`. Writing it changes no
 arithmetic: a run's numbers are the same whether anything reads the clock or not.
 """

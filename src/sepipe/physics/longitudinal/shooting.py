@@ -1,7 +1,7 @@
 """Third, independent check of the linear periods: the continuum eigenproblem solved by shooting.
 
-The assumed modes (:mod:`sepipe.physics.assumed_modes`) and the finite elements (:mod:`sepipe.physics.fem`) share
-:class:`sepipe.physics.model.Model`, i.e. the same sampled energy. This module shares nothing with them except
+The assumed modes (:mod:`sepipe.physics.discretization.assumed_modes`) and the finite elements (:mod:`sepipe.physics.discretization.fem`) share
+:class:`sepipe.physics.discretization.model.Model`, i.e. the same sampled energy. This module shares nothing with them except
 :class:`~sepipe.physics.params.Params`: it re-derives the taper from eq. (2.5) itself and integrates the
 linearised equation of motion of the *continuum* with ``scipy.integrate.solve_ivp``; the eigenvalues are
 the roots of the end-condition residual, found with ``scipy.optimize.brentq``.
@@ -39,7 +39,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
-from .params import Params
+from ..params import Params
 
 #: Relative size of the static force defects above which v = 0 is not treated as an equilibrium.
 EQUILIBRIUM_TOL = 1e-9

@@ -1,6 +1,6 @@
 """Compiled right-hand side of the moving-climber equations (MC6)-(MC9), for assumed-modes ribbons (numba).
 
-The same equations as :meth:`sepipe.physics.climbers.TransitSystem.evaluate`, written without Python objects so
+The same equations as :meth:`sepipe.physics.transit.climbers.TransitSystem.evaluate`, written without Python objects so
 that CyRK's DOP853 can call them: the rows j, j', j'' of the basis at the climbers' positions are evaluated
 inside the kernel from a packed description (:func:`pack_rows`): per segment, either the sine family
 (wavenumbers) or a Legendre series (coefficients of psi, d psi/d eta, d^2 psi/d eta^2 in P_0..P_D of
@@ -9,7 +9,7 @@ every climber moves with constant acceleration (the interval ends at every break
 motion is passed as (t_a, s_a, v_a, acc): s(t) = s_a + v_a (t - t_a) + acc (t - t_a)^2 / 2. ``geo`` packs
 (L01, L02, R, 1 + eps0) and then the body-force field ``fp`` of :mod:`sepipe.physics.forces` (``geo[FIELD:]``).
 SI units.
-:func:`rhs_c` and :func:`controlled_rhs_c` are the kernels as C callbacks (:mod:`sepipe.physics.cyrk_c`).
+:func:`rhs_c` and :func:`controlled_rhs_c` are the kernels as C callbacks (:mod:`sepipe.physics.runtime.cyrk_c`).
 """
 from __future__ import annotations
 
@@ -17,7 +17,8 @@ import numba
 import numpy as np
 from numpy.polynomial import legendre as npleg
 
-from . import cyrk_c, forces
+from ..runtime import cyrk_c
+from .. import forces
 
 SINE, LEGENDRE = 0, 1
 FIELD = 4  # geo[FIELD:] is the force field fp
@@ -96,7 +97,7 @@ def _family(kind, beta, wav, coef, xi, v, dv, ddv):
 @numba.njit(cache=True)
 def jet(s, seg, kind, beta, wav, coef, end, L01, L02):
     """Rows j, j', j'' (2N,) at the unstretched coordinate s (m) on piece ``seg`` (0 lower, 1 upper), as
-    :func:`sepipe.physics.climbers.assumed_modes_rows`."""
+    :func:`sepipe.physics.transit.climbers.assumed_modes_rows`."""
     N = end.size
     j, dj, ddj = np.zeros(2 * N), np.zeros(2 * N), np.zeros(2 * N)
     v, dv, ddv = np.empty(N), np.empty(N), np.empty(N)
@@ -180,7 +181,7 @@ def evaluate(t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef,
 @numba.njit(cache=True)
 def controlled_rhs_inplace(dy, t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo,
                            on_b, law, ref_s, ref_dT):
-    """y' for y = (q, b, qdot, bdot, W_1..W_k, W_act) of :class:`sepipe.physics.controlled_transit.ControlledTransit`
+    """y' for y = (q, b, qdot, bdot, W_1..W_k, W_act) of :class:`sepipe.physics.control.controlled_transit.ControlledTransit`
     (AC13-AC15): the augmented ribbon (n = 2N + 1, b last) with the actuator's force on b. ``law`` = (T_0, kappa,
     C, max rate, max stroke, stroke zone); ``ref_s``, ``ref_dT`` (k, n_ref): each climber's reference table."""
     n, k = b.size, m.size
@@ -247,7 +248,7 @@ def outputs(ts, Y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef,
 
 @numba.njit(cache=True)
 def unpack(a):
-    """The arguments of :func:`rhs_inplace` after (dy, t, y) from their :func:`sepipe.physics.cyrk_c.pack`-ed
+    """The arguments of :func:`rhs_inplace` after (dy, t, y) from their :func:`sepipe.physics.runtime.cyrk_c.pack`-ed
     array, and the offset of what follows them (the extra arguments of :func:`controlled_rhs_inplace`)."""
     r0, o = cyrk_c.vec(a, cyrk_c.FIRST)
     J, o = cyrk_c.mat(a, o)
@@ -262,7 +263,7 @@ def unpack(a):
 @numba.njit(cache=True)
 def unpack_rows(a, o):
     """From offset ``o`` of packed arguments, the tail every climber kernel shares (this module's and
-    :func:`sepipe.physics.planar_kernels.rhs_c`): Minv, the climbers (m, seg, prof) and the packed rows with
+    :func:`sepipe.physics.planar.kernels.rhs_c`): Minv, the climbers (m, seg, prof) and the packed rows with
     geo (kind, beta, wav, coef, end, geo); and the next offset."""
     Minv, o = cyrk_c.mat(a, o)
     m, o = cyrk_c.vec(a, o)
@@ -279,7 +280,7 @@ def unpack_rows(a, o):
 
 @cyrk_c.cfunc
 def rhs_c(dy_ptr, t, y_ptr, args_ptr):
-    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.cyrk_c.solve` (arguments: :func:`unpack`)."""
+    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.runtime.cyrk_c.solve` (arguments: :func:`unpack`)."""
     dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
     args, _ = unpack(a)
     rhs_inplace(dy, t, y, *args)

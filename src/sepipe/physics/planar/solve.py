@@ -1,10 +1,10 @@
 """Time integration of the planar ribbon: free motion (P3) and climbers in transit (P12).
 
 Two paths: ``scipy`` (``solve_ivp`` DOP853 on the Python right-hand sides of
-:class:`~sepipe.physics.planar.PlanarModel` / :class:`~sepipe.physics.planar_transit.PlanarTransitSystem`,
-any discretization) and ``cyrk`` (CyRK's DOP853 on the numba kernel of :mod:`sepipe.physics.planar_kernels`,
+:class:`~sepipe.physics.planar.model.PlanarModel` / :class:`~sepipe.physics.planar.transit.PlanarTransitSystem`,
+any discretization) and ``cyrk`` (CyRK's DOP853 on the numba kernel of :mod:`sepipe.physics.planar.kernels`,
 assumed-modes ribbons). ``auto`` takes ``cyrk`` for assumed modes. Transits go through
-:func:`sepipe.physics.transit_solve.simulate` (interval splitting at breakpoints and kinks, momentum jumps),
+:func:`sepipe.physics.transit.solve.simulate` (interval splitting at breakpoints and kinks, momentum jumps),
 to which :class:`CyrkPlanar` is the compiled path. SI units.
 """
 from __future__ import annotations
@@ -14,11 +14,11 @@ import scipy
 import scipy.linalg as sla
 from scipy.integrate import solve_ivp
 
-from . import clock
-from . import transit_kernels as tk
-from .integrate import BACKENDS, Trajectory
-from .planar import PlanarModel
-from .transit_solve import interval_profiles
+from ..runtime import clock
+from ..transit import kernels as tk
+from ..longitudinal.integrate import BACKENDS, Trajectory
+from .model import PlanarModel
+from ..transit.solve import interval_profiles
 
 
 def kernel_arrays(pm: PlanarModel, family=None) -> tuple:
@@ -37,11 +37,11 @@ def kernel_arrays(pm: PlanarModel, family=None) -> tuple:
 def diagnostics(pm: PlanarModel, t, q, qdot, system=None, segs=None):
     """Compiled per-sample integrals at the samples t (s) of (q, qdot) (n, T) of an assumed-modes ribbon:
     kinetic energy, Jacobi integral, angular momentum (T,), the climbers' angular momenta (k, T) and the
-    anchor's force (T, 3) (:func:`sepipe.physics.planar_integrals.diagnostics`); ``system``: the
-    :class:`~sepipe.physics.planar_transit.PlanarTransitSystem` whose climbers are on the pieces ``segs``
+    anchor's force (T, 3) (:func:`sepipe.physics.planar.integrals.diagnostics`); ``system``: the
+    :class:`~sepipe.physics.planar.transit.PlanarTransitSystem` whose climbers are on the pieces ``segs``
     (one list per sample), None for the free ribbon. The Python methods are the reference
     (tests/test_planar_compiled_diagnostics.py)."""
-    from . import planar_integrals as pk
+    from . import integrals as pk
 
     p, T = pm.params, np.size(t)
     fixed, packed = kernel_arrays(pm, system.rows.family if system is not None else None)
@@ -85,8 +85,8 @@ def integrate_free(pm: PlanarModel, q0, qdot0, duration_s: float, n_out: int, rt
     t_eval = np.linspace(0.0, duration_s, n_out)
     atol = np.concatenate([np.full(n, atol_m), np.full(n, atol_m * 1e-2)])
     if backend == "cyrk" or (backend == "auto" and not pm.sparse):
-        from . import cyrk_c
-        from . import planar_kernels as pk
+        from ..runtime import cyrk_c
+        from . import kernels as pk
 
         fixed, packed = kernel_arrays(pm)
         m, seg, prof = _no_climbers()
@@ -110,13 +110,13 @@ def integrate_free(pm: PlanarModel, q0, qdot0, duration_s: float, n_out: int, rt
 
 
 class CyrkPlanar:
-    """Compiled interval solver of :func:`sepipe.physics.transit_solve.simulate` for a planar transit."""
+    """Compiled interval solver of :func:`sepipe.physics.transit.solve.simulate` for a planar transit."""
 
     def __init__(self, system):
         import CyRK
         import numba
 
-        from . import planar_kernels as pk
+        from . import kernels as pk
 
         self.pk, self.system = pk, system
         self.fixed, self.packed = kernel_arrays(system.model, system.rows.family)
@@ -128,7 +128,7 @@ class CyrkPlanar:
             + self.packed
 
     def solve(self, segs, ta, tb, y, t_eval, rtol, atol):
-        from . import cyrk_c
+        from ..runtime import cyrk_c
 
         res = cyrk_c.solve(self.pk.rhs_c, (ta, tb), y, t_eval, cyrk_c.pack(y.size, *self._args(segs, ta, tb)),
                            rtol, atol)

@@ -26,8 +26,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
-from . import forces
-from .params import Params
+from .. import forces
+from ..params import Params
 
 
 @dataclass

@@ -1,10 +1,10 @@
 """Compiled right-hand side of the planar ribbon with climbers, eqs. (P3) and (P10)-(P13), for assumed-modes
-ribbons (numba; :func:`rhs_c` is the C callback of CyRK's DOP853, :mod:`sepipe.physics.cyrk_c`).
+ribbons (numba; :func:`rhs_c` is the C callback of CyRK's DOP853, :mod:`sepipe.physics.runtime.cyrk_c`).
 
-The same equations as :meth:`sepipe.physics.planar.PlanarModel.acceleration` (no climbers) and
-:meth:`sepipe.physics.planar_transit.PlanarTransitSystem.evaluate`, written without Python objects. The rows
-of the climbers come from :func:`sepipe.physics.transit_kernels.jet` (the packed family of
-:func:`~sepipe.physics.transit_kernels.pack_rows`); within one integration interval every climber moves with
+The same equations as :meth:`sepipe.physics.planar.model.PlanarModel.acceleration` (no climbers) and
+:meth:`sepipe.physics.planar.transit.PlanarTransitSystem.evaluate`, written without Python objects. The rows
+of the climbers come from :func:`sepipe.physics.transit.kernels.jet` (the packed family of
+:func:`~sepipe.physics.transit.kernels.pack_rows`); within one integration interval every climber moves with
 constant acceleration, passed as ``prof[c] = (t_a, s_a, v_a, acc)``. ``geo`` packs the scalars
 ``(L01, L02, R, 1 + eps0, n_fields)`` followed by the body-force field ``fp`` of :mod:`sepipe.physics.forces`
 (``geo[FIELD:]``). State ``y = (q, qdot, W_1..W_k)``, q = [qx; qy(; qz)]. SI.
@@ -14,8 +14,9 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from . import cyrk_c, forces
-from .transit_kernels import jet, unpack_rows
+from ..runtime import cyrk_c
+from .. import forces
+from ..transit.kernels import jet, unpack_rows
 
 NF, FIELD = 4, 5  # geo[NF] = n_fields, geo[FIELD:] = fp
 
@@ -142,8 +143,8 @@ def outputs(ts, Y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, 
 
 @cyrk_c.cfunc
 def rhs_c(dy_ptr, t, y_ptr, args_ptr):
-    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.cyrk_c.solve`, its arguments after
-    (dy, t, y) :func:`sepipe.physics.cyrk_c.pack`-ed in the same order."""
+    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.runtime.cyrk_c.solve`, its arguments after
+    (dy, t, y) :func:`sepipe.physics.runtime.cyrk_c.pack`-ed in the same order."""
     dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
     r0, o = cyrk_c.vec(a, cyrk_c.FIRST)
     J, o = cyrk_c.mat(a, o)

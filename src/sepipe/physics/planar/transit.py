@@ -1,9 +1,9 @@
 """Climbers moving along the planar ribbon: the Coriolis force of a climb, drive force, energy and angular
 momentum (docs/derivation.md, section 11, eqs. P10-P14).
 
-The ribbon is a :class:`~sepipe.physics.planar.PlanarModel` built without the climbers; climber c (mass m_c, kg)
-moves along the unstretched coordinate with the prescribed s_c(t) of a :class:`~sepipe.physics.transit.Transit`.
-With the rows j, j', j'' of the discretization (:class:`~sepipe.physics.climbers.Rows`) at s_c,
+The ribbon is a :class:`~sepipe.physics.planar.model.PlanarModel` built without the climbers; climber c (mass m_c, kg)
+moves along the unstretched coordinate with the prescribed s_c(t) of a :class:`~sepipe.physics.transit.profile.Transit`.
+With the rows j, j', j'' of the discretization (:class:`~sepipe.physics.transit.climbers.Rows`) at s_c,
 
     r_c = (R + (1 + eps0) s_c + j.qx, j.qy, j.qz),   r_S = (1 + eps0 + j'.qx, j'.qy, j'.qz)          (P10)
     rdot_c = (j.qxdot, j.qydot, j.qzdot) + s' r_S,   rddot_c = (j.qxddot, ...) + a_c,
@@ -25,16 +25,16 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as sla
 
-from . import forces
-from .climbers import Rows, TransitSystem
-from .planar import PlanarModel
-from .transit import Transit
+from .. import forces
+from ..transit.climbers import Rows, TransitSystem
+from .model import PlanarModel
+from ..transit.profile import Transit
 
 
 class PlanarTransitSystem:
     """Planar ribbon ``pm`` (no climber mass) + climbers of mass ``masses`` (kg) on the ``transits`` (P10-P14).
 
-    Has the interface :func:`sepipe.physics.transit_solve.simulate` uses (``model``, ``rows``, ``transits``,
+    Has the interface :func:`sepipe.physics.transit.solve.simulate` uses (``model``, ``rows``, ``transits``,
     ``m``, ``segments``, ``evaluate``, ``kinematics``, ``jump``, ``energy``)."""
 
     def __init__(self, pm: PlanarModel, rows: Rows, transits: list[Transit], masses):
@@ -49,7 +49,7 @@ class PlanarTransitSystem:
         self.Minv = sla.cho_solve(sla.cho_factor(pm.base.M), np.eye(pm.base.n))
         self._jet = rows.jet
         if rows.family is not None:  # the compiled rows (equal to rows.jet to 1e-13, tests/test_transit_compiled)
-            from . import transit_kernels as tk
+            from ..transit import kernels as tk
 
             basis, N, first = rows.family
             packed = tk.pack_rows(basis, N, first, (p.R + p.L01 * self.one) / p.R)
@@ -57,10 +57,10 @@ class PlanarTransitSystem:
 
     @property
     def compiled_path(self):
-        """The compiled interval solver (:class:`sepipe.physics.planar_solve.CyrkPlanar`) for assumed modes."""
+        """The compiled interval solver (:class:`sepipe.physics.planar.solve.CyrkPlanar`) for assumed modes."""
         if self.rows.family is None:
             return None
-        from .planar_solve import CyrkPlanar
+        from .solve import CyrkPlanar
 
         return CyrkPlanar
 

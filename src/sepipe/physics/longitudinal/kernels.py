@@ -1,9 +1,9 @@
 """Compiled right-hand side for the fast integration path (numba, cached on disk), used by CyRK.
 
-Same equations as :func:`sepipe.physics.integrate.make_rhs`: qddot = (M^-1 J^T) (w f(r)) - M^-1 g - (M^-1 K) q with
+Same equations as :func:`sepipe.physics.longitudinal.integrate.make_rhs`: qddot = (M^-1 J^T) (w f(r)) - M^-1 g - (M^-1 K) q with
 the body force f of :func:`sepipe.physics.forces.radial` (field ``fp``), r = r0 + J q (SI units). The kernel takes no function arguments, so numba
 caches it between processes (first compile a few seconds, later loads about 0.4 s). :func:`rhs_c` is the same
-kernel as a C callback (:mod:`sepipe.physics.cyrk_c`), which the integration uses. :func:`csr_matvec` is the
+kernel as a C callback (:mod:`sepipe.physics.runtime.cyrk_c`), which the integration uses. :func:`csr_matvec` is the
 sparse (FEM) right-hand side's matrix-vector product.
 """
 from __future__ import annotations
@@ -11,7 +11,8 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from . import cyrk_c, forces
+from ..runtime import cyrk_c
+from .. import forces
 
 
 @numba.njit(cache=True)
@@ -29,8 +30,8 @@ def rhs_inplace(dy, t, y, r0, J, w, A, b, C, fp):
 
 @cyrk_c.cfunc
 def rhs_c(dy_ptr, t, y_ptr, args_ptr):
-    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.cyrk_c.solve`; arguments packed by
-    :func:`sepipe.physics.cyrk_c.pack` in the order r0, J, w, A, b, C, fp."""
+    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.runtime.cyrk_c.solve`; arguments packed by
+    :func:`sepipe.physics.runtime.cyrk_c.pack` in the order r0, J, w, A, b, C, fp."""
     dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
     r0, o = cyrk_c.vec(a, cyrk_c.FIRST)
     J, o = cyrk_c.mat(a, o)

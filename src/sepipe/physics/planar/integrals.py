@@ -1,21 +1,21 @@
 """Compiled per-sample integrals of a planar run, eqs. (P4), (P5), (P13), (P14): kinetic energy, Jacobi integral,
 angular momentum of ribbon and climbers, the climbers' own and the anchor's force, for all samples at once
-(numba; the wrapper is :func:`sepipe.physics.planar_solve.diagnostics`, pipeline/planar_run.py its user).
+(numba; the wrapper is :func:`sepipe.physics.planar.solve.diagnostics`, pipeline/planar_run.py its user).
 
-The same arithmetic as the Python methods of :class:`~sepipe.physics.planar.PlanarModel` and
-:class:`~sepipe.physics.planar_transit.PlanarTransitSystem` (the reference, tests/test_planar_compiled_diagnostics.py),
+The same arithmetic as the Python methods of :class:`~sepipe.physics.planar.model.PlanarModel` and
+:class:`~sepipe.physics.planar.transit.PlanarTransitSystem` (the reference, tests/test_planar_compiled_diagnostics.py),
 in the same order: sums in numpy's pairwise order (:func:`pairwise_sum`), the climbers' rows multiplied as numpy does
 (:func:`_rows_dot`), so that the run files keep their values to the last bit or nearly. Arguments as
-:func:`sepipe.physics.planar_kernels.evaluate`'s; SI units.
+:func:`sepipe.physics.planar.kernels.evaluate`'s; SI units.
 """
 from __future__ import annotations
 
 import numba
 import numpy as np
 
-from . import forces
-from .planar_kernels import FIELD, NF
-from .transit_kernels import jet
+from .. import forces
+from .kernels import FIELD, NF
+from ..transit.kernels import jet
 
 
 @numba.njit(cache=True)
@@ -64,7 +64,7 @@ def diagnostics(Y, S, V, A, seg, r0, J, w, D, cel, Minv, M, inert, m, s_ref, kin
     """Per sample i of the states Y (n..., T), the climbers at S, V, A (k, T: position, speed, acceleration,
     on pieces seg): the relative kinetic energy, the Jacobi integral of ribbon and climbers (P4, P13), the
     angular momentum of ribbon and climbers (P5), the climbers' own (k, T) and the anchor's force (3, T, P14):
-    :class:`~sepipe.physics.planar_transit.PlanarTransitSystem` / :class:`~sepipe.physics.planar.PlanarModel`'s
+    :class:`~sepipe.physics.planar.transit.PlanarTransitSystem` / :class:`~sepipe.physics.planar.model.PlanarModel`'s
     ``kinetic``, ``energy``, ``angular_momentum``, ``climber_angular_momentum``, ``anchor_force`` (k = 0: the
     free ribbon), with numpy's order of sums and products: the same values bit for bit. ``QDD`` (n, T): the
     accelerations, if given (the free ribbon's from PlanarModel.acceleration's Cholesky solve), else (n, 0)."""

@@ -12,7 +12,7 @@ The kernel's arguments travel in one float64 array built by :func:`pack`: ``[tot
 address, item, item, ...]``, each array item as its shape then its values (C order), each scalar as itself.
 The C callback reads them back in the same order, from offset :data:`FIRST`, with :func:`scalar`, :func:`vec`,
 :func:`mat`, :func:`arr4` and :func:`ints` (views, no copies, except ``ints``). :func:`views` also stores the
-time of each call at the clock address (:data:`sepipe.physics.clock.CLOCK`, read by the progress report; 0: none).
+time of each call at the clock address (:data:`sepipe.physics.runtime.clock.CLOCK`, read by the progress report; 0: none).
 """
 from __future__ import annotations
 
@@ -65,7 +65,7 @@ FIRST = 3  # offset of the first item: after the header (total length, len(y), c
 
 def pack(n_y: int, *items) -> np.ndarray:
     """The kernel's arguments in one float64 array: header (total length, ``n_y``, the address of
-    :data:`sepipe.physics.clock.CLOCK`, exact in a float64 below 2**53), then each item, an array as its shape and its
+    :data:`sepipe.physics.runtime.clock.CLOCK`, exact in a float64 below 2**53), then each item, an array as its shape and its
     values in C order (integers stored exactly as floats), a Python number as itself."""
     parts = [np.zeros(FIRST)]
     for item in items:

@@ -10,8 +10,9 @@ import scipy.linalg as sla
 import scipy.sparse.linalg as spla
 from scipy.integrate import solve_ivp
 
-from . import clock, forces
-from .model import Model
+from ..runtime import clock
+from .. import forces
+from ..discretization.model import Model
 
 Load = Callable[[float, np.ndarray], np.ndarray]  # (t, q) -> generalized force (N per unit q)
 
@@ -124,7 +125,7 @@ def _compiled_args(model: Model):
 def _integrate_cyrk(model: Model, y0, duration_s, t_eval, rtol, atol) -> Trajectory:
     """CyRK's DOP853 (C++) with the cached numba kernel as a C callback (:mod:`.cyrk_c`, the same solution as
     ``CyRK.pysolve_ivp`` without a Python call per evaluation); CyRK samples ``t_eval`` from its dense output."""
-    from . import cyrk_c
+    from ..runtime import cyrk_c
     from .kernels import rhs_c
 
     n = model.n

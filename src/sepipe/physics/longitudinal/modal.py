@@ -8,7 +8,7 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .model import Model
+from ..discretization.model import Model
 
 
 @dataclass(frozen=True)

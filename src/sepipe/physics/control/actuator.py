@@ -41,9 +41,10 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
-from . import clock, forces
-from . import design
-from .model import Model
+from ..runtime import clock
+from .. import forces
+from .. import design
+from ..discretization.model import Model
 
 LAWS = ("tension",)
 SITES = ("anchor", "counterweight")
@@ -266,7 +267,7 @@ BACKENDS = ("auto", "scipy", "cyrk")
 
 
 def compiled_args(system: ActuatorSystem) -> tuple:
-    """The arguments of :func:`sepipe.physics.actuator_kernels.rhs_inplace` after (dy, t, y), M_b^-1 precomputed."""
+    """The arguments of :func:`sepipe.physics.control.kernels.rhs_inplace` after (dy, t, y), M_b^-1 precomputed."""
     m, c, fb = system.model, np.ascontiguousarray, system.fb
     Minv = sla.cho_solve(system.cho, np.eye(system.n + 1))
     law = np.array([system.F0, system.kappa, system.c, fb.max_rate_m_s, fb.max_stroke_m,
@@ -278,7 +279,7 @@ def compiled_args(system: ActuatorSystem) -> tuple:
 def simulate(system: ActuatorSystem, x0, t_eval, rtol: float = 1e-9, atol=1e-4, backend: str = "auto"):
     """Integrate x = (q, b, qdot, bdot, z) from ``x0`` with DOP853, the actuator's work W appended as the last
     row; returns (X (size + 1, len(t_eval)), RHS evaluations, integrator text). ``cyrk`` (``auto``) calls the
-    compiled kernel of :mod:`sepipe.physics.actuator_kernels`; ``scipy`` calls :meth:`ActuatorSystem.rhs`.
+    compiled kernel of :mod:`sepipe.physics.control.kernels`; ``scipy`` calls :meth:`ActuatorSystem.rhs`.
     ``atol``: scalar or one per entry of (x, W). Raises RuntimeError if the solver fails."""
     if backend not in BACKENDS:
         raise ValueError(f"sim.backend: must be one of {', '.join(BACKENDS)} (got {backend!r})")
@@ -296,7 +297,8 @@ def simulate(system: ActuatorSystem, x0, t_eval, rtol: float = 1e-9, atol=1e-4, 
     else:
         import CyRK
 
-        from . import actuator_kernels, cyrk_c
+        from . import kernels as actuator_kernels
+        from ..runtime import cyrk_c
 
         res = cyrk_c.solve(actuator_kernels.rhs_c, (t_eval[0], t_eval[-1]), y0, t_eval,
                            cyrk_c.pack(y0.size, *compiled_args(system)), rtol, atol)

@@ -1,0 +1,1 @@
+"""Climbers moving along the ribbon: speed profile, equations, integration, compiled kernels, stress."""
