@@ -92,8 +92,6 @@ def diagnostics(Y, S, V, A, seg, r0, J, w, D, cel, Minv, M, inert, m, s_ref, kin
         ni = 0
         for p in range(P):
             dX = pos[0, p] - r0[p]
-            d2 = 2.0 * r0[p] * dX + dX ** 2 + pos[1, p] ** 2 + pos[2, p] ** 2
-            rad = np.sqrt(r0[p] ** 2 + d2)
             tv[p] = w[p] * forces.potential3_change(r0[p], dX, pos[1, p], pos[2, p], t, fp)
             g[0, p], g[1, p], g[2, p] = forces.accel3(pos[0, p], pos[1, p], pos[2, p], t, fp)
             if inert[p]:

@@ -16,144 +16,17 @@ SI units throughout.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
-from functools import lru_cache
+from dataclasses import replace
 
 import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-from numpy.polynomial import legendre as npleg
 
-from ..discretization import bases, fem
 from .. import forces
 from ..discretization.model import Model
-from ..params import Params
+from ..discretization.rows import Rows, assumed_modes_rows, fem_rows, rows_for  # noqa: F401 (re-exported)
 from .profile import Transit
-
-
-# --- rows j(s), j'(s), j''(s) of the discretization ----------------------------------------------------
-
-@lru_cache(maxsize=None)
-def _legendre_curvature_coefficients(n_modes: int, first: int) -> np.ndarray:
-    """Legendre-series coefficients (rows: degree, columns: function) of d^2 psi_k / d xi^2 as a function of
-    x = 2 xi - 1: psi_k' = sqrt(2 (2k-1)) P_{k-1}(x), so psi_k'' = 2 sqrt(2 (2k-1)) P'_{k-1}(x); psi_1'' = 0."""
-    top = first + n_modes - 1
-    C = np.zeros((max(top, 1), n_modes))
-    for col, k in enumerate(range(first, first + n_modes)):
-        if k >= 2:
-            d = npleg.legder(np.eye(k)[k - 1])
-            C[:d.size, col] = 2.0 * np.sqrt(2.0 * (2 * k - 1)) * d
-    return C
-
-
-def _legendre_curvatures(xi, n_modes: int, first: int = 1):
-    """d^2 psi_i / d xi^2 of :func:`sepipe.physics.discretization.bases.legendre_values`, shape (len(xi), N) (-)."""
-    xi = np.atleast_1d(np.asarray(xi, dtype=float))
-    return np.atleast_2d(npleg.legval(2.0 * xi - 1.0, _legendre_curvature_coefficients(n_modes, first)).T)
-
-
-def _curvature_function(basis: str, lower: bool, radius_ratio: float):
-    """d^2 phi / d xi^2 for family ``basis`` on one segment (the second derivative bases.py does not give)."""
-    if basis == "sine":
-        def curv(xi, n, first=1):
-            k = (np.arange(first, first + n) - 0.5) * np.pi
-            return -bases.sine_values(xi, n, first) * k**2
-        return curv
-    if basis == "legendre" or (basis == "legendre_log" and not lower):
-        return _legendre_curvatures
-    if basis == "legendre_log":
-        eta, deta = bases.log_radius_map(radius_ratio)
-        beta = radius_ratio - 1.0
-
-        def curv(xi, n, first=1):
-            xi = np.atleast_1d(np.asarray(xi, dtype=float))
-            e1 = deta(xi)
-            e2 = -e1 * beta / (1.0 + beta * xi)  # d^2 eta / d xi^2
-            return (_legendre_curvatures(eta(xi), n, first) * e1[:, None]**2
-                    + bases.legendre_slopes(eta(xi), n, first) * e2[:, None])
-        return curv
-    raise ValueError(f"model.basis: must be one of {', '.join(bases.FAMILIES)} (got {basis!r})")
-
-
-@dataclass
-class Rows:
-    """j(s), j'(s), j''(s) of a discretization (eq. MC2-MC3): ``jet(s, seg)`` -> three (n,) arrays (1, 1/m,
-    1/m^2 per unit q); ``segment(s)`` -> index of the smooth piece containing s; ``kinks`` (m): the
-    material coordinates where j' jumps (pieces meet). At a kink ``seg`` says which side is meant."""
-
-    n: int
-    kinks: np.ndarray
-    segment: callable
-    jet: callable
-    family: tuple | None = None  # (basis, N, upper_first) of assumed modes: the compiled path packs these
-
-
-def assumed_modes_rows(p: Params, n_modes: int, upper_first: int = 1, basis: str = "sine") -> Rows:
-    """Rows of :func:`sepipe.physics.discretization.assumed_modes.build` (same family, N and upper_first) at any s in [0, L0].
-
-    Piece 0 is the lower ribbon (s <= L01), piece 1 the upper ribbon: station row + upper field, eq. (3.9).
-    """
-    N = n_modes
-    one = 1.0 + p.eps0
-    r_g, r_s, r_c = p.R, p.R + p.L01 * one, p.R + p.L0 * one
-    low, up = bases.segments(basis, r_g, r_s, r_c)
-    c_low = _curvature_function(basis, True, r_s / r_g)
-    c_up = _curvature_function(basis, False, r_c / r_s)
-    end = low.end_values(N)
-    z = np.zeros(N)
-
-    def jet(s, seg):
-        if seg == 0:
-            xi = s / p.L01
-            return (np.concatenate([low.values(xi, N)[0], z]), np.concatenate([low.slopes(xi, N)[0] / p.L01, z]),
-                    np.concatenate([c_low(xi, N)[0] / p.L01**2, z]))
-        xi = (s - p.L01) / p.L02
-        return (np.concatenate([end, up.values(xi, N, upper_first)[0]]),
-                np.concatenate([z, up.slopes(xi, N, upper_first)[0] / p.L02]),
-                np.concatenate([z, c_up(xi, N, upper_first)[0] / p.L02**2]))
-
-    return Rows(n=2 * N, kinks=np.array([p.L01]), segment=lambda s: int(s > p.L01), jet=jet,
-                family=(basis, N, upper_first))
-
-
-def fem_rows(p: Params, n_elements: int) -> Rows:
-    """Rows of :func:`sepipe.physics.discretization.fem.build`: linear hats, piece k = element k, j'' = 0 inside elements."""
-    grid = fem.nodes(p, n_elements)
-    n = grid.size - 1
-
-    def segment(s):
-        return int(np.clip(np.searchsorted(grid, s, side="right") - 1, 0, grid.size - 2))
-
-    def jet(s, k):
-        h = grid[k + 1] - grid[k]
-        t = (s - grid[k]) / h
-        j, dj = np.zeros(n + 1), np.zeros(n + 1)
-        j[k], j[k + 1] = 1.0 - t, t
-        dj[k], dj[k + 1] = -1.0 / h, 1.0 / h
-        return j[1:], dj[1:], np.zeros(n)  # node 0 is clamped
-
-    return Rows(n=n, kinks=grid[1:-1].copy(), segment=segment, jet=jet)
-
-
-def rows_for(model: Model, basis: str = "sine") -> Rows:
-    """The :class:`Rows` of ``model`` (``basis``: the family it was built with, assumed modes only).
-
-    Raises ValueError if the rows do not reproduce the model's output fields (e.g. a wrong ``basis``).
-    """
-    p = model.params
-    if model.method == "fem":
-        rows = fem_rows(p, model.n // 2)
-    else:
-        first = int(model.coord_names[model.n // 2][1:])
-        rows = assumed_modes_rows(p, model.n // 2, first, basis)
-    for name, s in (("lower", model.xi * p.L01), ("upper", p.L01 + model.xi * p.L02)):
-        J = np.array([rows.jet(x, rows.segment(x))[0] for x in s])
-        if name == "upper":
-            J = J - model.probes["station"][None, :]
-        if not np.allclose(J, np.asarray(model.fields[name]), rtol=0, atol=1e-12):
-            raise ValueError(f"rows_for: the rows do not reproduce the model's {name} field (basis {basis!r}?)")
-    return rows
 
 
 # --- the equations of motion -----------------------------------------------------------------------------

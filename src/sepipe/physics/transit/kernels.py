@@ -15,99 +15,12 @@ from __future__ import annotations
 
 import numba
 import numpy as np
-from numpy.polynomial import legendre as npleg
 
-from ..runtime import cyrk_c
 from .. import forces
+from ..discretization.rows import LEGENDRE, SINE, jet, pack_rows, unpack_rows  # noqa: F401 (re-exported)
+from ..runtime import cyrk_c
 
-SINE, LEGENDRE = 0, 1
 FIELD = 4  # geo[FIELD:] is the force field fp
-
-
-def _legendre_series(n_modes: int, first: int, degree: int) -> np.ndarray:
-    """Coefficients (3, degree + 1, N) of psi_k, d psi_k / d eta, d^2 psi_k / d eta^2 (bases.py's legendre
-    family) as Legendre series in x = 2 eta - 1 (d / d eta = 2 d / dx)."""
-    C = np.zeros((3, degree + 1, n_modes))
-    for col, k in enumerate(range(first, first + n_modes)):
-        c = np.zeros(k + 1)
-        if k == 1:
-            c[:2] = 0.5  # psi_1 = eta = (1 + x) / 2
-        else:
-            c[k], c[k - 2] = 1.0, -1.0
-            c /= np.sqrt(2.0 * (2 * k - 1))
-        for d in range(3):
-            C[d, :c.size, col] = c
-            c = 2.0 * npleg.legder(c) if c.size > 1 else np.zeros(1)
-    return C
-
-
-def pack_rows(basis: str, n_modes: int, first: int, radius_ratio_lower: float):
-    """The packed rows of an assumed-modes ribbon (family ``basis``, N per segment, upper functions from
-    ``first``): kind (2,) int, beta (2,) (0: no log map), wavenumbers (2, N), coefficients (2, 3, D + 1, N),
-    end values of the lower functions (N,)."""
-    top = first + n_modes
-    kind = np.full(2, SINE if basis == "sine" else LEGENDRE, dtype=np.int64)
-    beta = np.array([radius_ratio_lower - 1.0 if basis == "legendre_log" else 0.0, 0.0])
-    wav = np.array([(np.arange(1, 1 + n_modes) - 0.5) * np.pi, (np.arange(first, top) - 0.5) * np.pi])
-    coef = np.zeros((2, 3, top + 1, n_modes))
-    end = np.zeros(n_modes)
-    if basis == "sine":
-        end[:] = (-1.0) ** np.arange(n_modes)
-    else:
-        coef[0] = _legendre_series(n_modes, 1, top)
-        coef[1] = _legendre_series(n_modes, first, top)
-        end[0] = 1.0
-    return kind, beta, wav, coef, end
-
-
-@numba.njit(cache=True)
-def _family(kind, beta, wav, coef, xi, v, dv, ddv):
-    """psi, d psi / d xi, d^2 psi / d xi^2 of one segment's family at xi, written into v, dv, ddv (N,)."""
-    n = v.size
-    if kind == SINE:
-        for i in range(n):
-            a = wav[i]
-            sv = np.sin(a * xi)
-            v[i], dv[i], ddv[i] = sv, a * np.cos(a * xi), -a * a * sv
-        return
-    if beta > 0.0:
-        lg = np.log1p(beta)
-        eta = np.log1p(beta * xi) / lg
-        e1 = beta / ((1.0 + beta * xi) * lg)
-        e2 = -e1 * beta / (1.0 + beta * xi)
-    else:
-        eta, e1, e2 = xi, 1.0, 0.0
-    x = 2.0 * eta - 1.0
-    D = coef.shape[1]
-    P = np.empty(D)
-    P[0] = 1.0
-    if D > 1:
-        P[1] = x
-    for m in range(1, D - 1):
-        P[m + 1] = ((2 * m + 1) * x * P[m] - m * P[m - 1]) / (m + 1)
-    for i in range(n):
-        a = b = c = 0.0
-        for m in range(D):
-            a += coef[0, m, i] * P[m]
-            b += coef[1, m, i] * P[m]
-            c += coef[2, m, i] * P[m]
-        v[i], dv[i], ddv[i] = a, b * e1, c * e1 * e1 + b * e2
-
-
-@numba.njit(cache=True)
-def jet(s, seg, kind, beta, wav, coef, end, L01, L02):
-    """Rows j, j', j'' (2N,) at the unstretched coordinate s (m) on piece ``seg`` (0 lower, 1 upper), as
-    :func:`sepipe.physics.transit.climbers.assumed_modes_rows`."""
-    N = end.size
-    j, dj, ddj = np.zeros(2 * N), np.zeros(2 * N), np.zeros(2 * N)
-    v, dv, ddv = np.empty(N), np.empty(N), np.empty(N)
-    if seg == 0:
-        _family(kind[0], beta[0], wav[0], coef[0], s / L01, v, dv, ddv)
-        j[:N], dj[:N], ddj[:N] = v, dv / L01, ddv / (L01 * L01)
-    else:
-        _family(kind[1], beta[1], wav[1], coef[1], (s - L01) / L02, v, dv, ddv)
-        j[:N], j[N:], dj[N:], ddj[N:] = end, v, dv / L02, ddv / (L02 * L02)
-    return j, dj, ddj
 
 
 @numba.njit(cache=True)
@@ -258,24 +171,6 @@ def unpack(a):
     C, o = cyrk_c.mat(a, o)
     rows, o = unpack_rows(a, o)
     return (r0, J, w, A, b, C) + rows, o
-
-
-@numba.njit(cache=True)
-def unpack_rows(a, o):
-    """From offset ``o`` of packed arguments, the tail every climber kernel shares (this module's and
-    :func:`sepipe.physics.planar.kernels.rhs_c`): Minv, the climbers (m, seg, prof) and the packed rows with
-    geo (kind, beta, wav, coef, end, geo); and the next offset."""
-    Minv, o = cyrk_c.mat(a, o)
-    m, o = cyrk_c.vec(a, o)
-    seg, o = cyrk_c.ints(a, o)
-    prof, o = cyrk_c.mat(a, o)
-    kind, o = cyrk_c.ints(a, o)
-    beta, o = cyrk_c.vec(a, o)
-    wav, o = cyrk_c.mat(a, o)
-    coef, o = cyrk_c.arr4(a, o)
-    end, o = cyrk_c.vec(a, o)
-    geo, o = cyrk_c.vec(a, o)
-    return (Minv, m, seg, prof, kind, beta, wav, coef, end, geo), o
 
 
 @cyrk_c.cfunc
