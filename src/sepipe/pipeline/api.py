@@ -4,38 +4,23 @@ Thin layer between the configuration (thesis units) and the SI numerical core.
 """
 from __future__ import annotations
 
-import numpy as np
 import xarray as xr
 from omegaconf import DictConfig
 
-from ..physics.discretization import assumed_modes
-from ..physics.discretization import fem
 from ..physics import design as _design
-from ..physics.longitudinal.initial import initial_state as physics_initial_state
 from ..physics.longitudinal.integrate import integrate
-from ..physics.discretization.model import Model
-from ..physics.params import HOUR, KM, Params
 from ..physics.longitudinal.statics import solve_equilibrium
+from ..physics.params import HOUR
+from .build import build_model, initial_state  # public: sepipe.build_model; initial_state for the tests
 from .control_run import simulate_control
 from .dataset import modes_dataset, run_dataset
 from .parameters import to_params
 from .planar_run import compute_modes as compute_planar_modes
 from .planar_run import planar_modes_dataset, simulate_planar
-from .schema import Actuator, Basis, Dynamics, Initial, Method, Motion, Shape, UpperBasis
+from .schema import Actuator, Dynamics, Motion
 from .stability import checked_modes
 from .transit_run import simulate_transit
 from .validation import validate
-
-
-def build_model(cfg: DictConfig, params: Params | None = None) -> Model:
-    """The discretization selected by ``model.method`` (and, for assumed modes, ``model.basis``)."""
-    p = to_params(cfg) if params is None else params
-    m = cfg.model
-    if Method(m.method) is Method.fem:
-        return fem.build(p, m.n_elements, n_xi=m.n_xi)
-    upper_first = 1 if UpperBasis(m.upper_basis) is UpperBasis.lowest else m.n_modes + 1
-    return assumed_modes.build(p, m.n_modes, m.n_quad, n_xi=m.n_xi, upper_first=upper_first,
-                               basis=Basis(m.basis).value)
 
 
 def design(cfg: DictConfig) -> dict:
@@ -59,23 +44,15 @@ def modes(cfg: DictConfig) -> xr.Dataset:
     return modes_dataset(model, mo)
 
 
-def initial_state(cfg: DictConfig, model: Model, eq_q: np.ndarray, mo) -> tuple[np.ndarray, np.ndarray]:
-    """Initial (q, qdot) of ``cfg.sim`` (:func:`sepipe.physics.longitudinal.initial.initial_state`, offset in km)."""
-    s = cfg.sim
-    first = None if mo is None else mo.shapes[:, 0]
-    return physics_initial_state(model, eq_q, first, start=Initial(s.initial).value,
-                                 station_offset_m=s.initial_station_offset_km * KM, shape=Shape(s.initial_shape).value)
-
-
 def simulate(cfg: DictConfig) -> xr.Dataset:
     """Nonlinear response over ``sim.duration_h`` as a dataset in thesis units (see :mod:`sepipe.pipeline.dataset`)."""
     validate(cfg)
     if Dynamics(cfg.model.dynamics) is Dynamics.planar:
-        return simulate_planar(cfg, build_model)
+        return simulate_planar(cfg)
     if Motion(cfg.climber.motion) is Motion.transit:
-        return simulate_transit(cfg, build_model)
+        return simulate_transit(cfg)
     if Actuator(cfg.control.actuator) is not Actuator.none:
-        return simulate_control(cfg, build_model, initial_state)
+        return simulate_control(cfg)
     model = build_model(cfg)
     eq = solve_equilibrium(model)
     mo = checked_modes(cfg, model, eq.q, cfg.model.n_linear_modes)

@@ -28,6 +28,7 @@ import numpy as np
 import xarray as xr
 from omegaconf import DictConfig
 
+from .build import build_model, initial_state
 from ..physics.control import actuator
 from ..physics.control import closed_loop
 from ..physics.longitudinal.integrate import Trajectory
@@ -59,9 +60,8 @@ def build_system(cfg: DictConfig, model, q_ref) -> tuple[actuator.ActuatorSystem
     return system, cfg.control.gain is None
 
 
-def simulate_control(cfg: DictConfig, build_model, initial_state) -> xr.Dataset:
-    """The run of a validated ``cfg`` with a controlled actuator (``build_model``: cfg -> Model;
-    ``initial_state``: (cfg, model, q_eq, modes) -> (q0, qdot0), as :func:`sepipe.pipeline.api.initial_state`)."""
+def simulate_control(cfg: DictConfig) -> xr.Dataset:
+    """The run of a validated ``cfg`` with a controlled actuator."""
     s = cfg.sim
     model = build_model(cfg)
     eq = solve_equilibrium(model)

@@ -42,6 +42,8 @@ from ..physics.planar.solve import diagnostics, integrate_free
 from ..physics.planar.transit import PlanarTransitSystem
 from ..physics.params import HOUR, KM
 from ..physics.longitudinal.statics import solve_equilibrium
+from .build import build_model
+from .build import initial_state as longitudinal_start
 from .dataset import _var, cf_coordinate, run_dataset
 from .parameters import to_params
 from .schema import Basis, Initial, Method, Motion, Shape
@@ -96,8 +98,6 @@ def initial_state(cfg: DictConfig, pm: PlanarModel, q_eq_x):
     """(q0, qdot0): the longitudinal start (rest / equilibrium, radial station offset) plus along-track and
     out-of-plane station offsets of ``sim.initial_along_track_km`` / ``initial_out_of_plane_km``, each in the
     static shape of a point load at the station (K_yy^-1 e_S, K_zz^-1 e_S of eq. P6)."""
-    from .api import initial_state as longitudinal_start
-
     s = cfg.sim
     if s.initial_station_offset_km != 0.0 and Shape(s.initial_shape) is not Shape.static_load:
         raise ValueError("sim.initial_shape: a planar run offsets the station in the static_load shape "
@@ -132,8 +132,8 @@ def check_lateral_stability(cfg: DictConfig, system: PlanarTransitSystem, base_e
                 "there; lighten the climber")
 
 
-def simulate_planar(cfg: DictConfig, build_model) -> xr.Dataset:
-    """The run of a validated ``cfg`` with ``model.dynamics=planar`` (``build_model``: cfg, Params -> Model)."""
+def simulate_planar(cfg: DictConfig) -> xr.Dataset:
+    """The run of a validated ``cfg`` with ``model.dynamics=planar``."""
     p = to_params(cfg)
     s, c = cfg.sim, cfg.climber
     transit = Motion(c.motion) is Motion.transit

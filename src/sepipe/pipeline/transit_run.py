@@ -36,6 +36,7 @@ from ..physics.transit import stress as transit_stress
 from ..physics.longitudinal.integrate import Trajectory
 from ..physics.params import HOUR, KM
 from ..physics.longitudinal.statics import solve_equilibrium
+from .build import build_model
 from .dataset import _var, cf_coordinate, run_dataset
 from .parameters import to_params
 from . import control_run
@@ -48,8 +49,8 @@ FINE_ELEMENTS = 400  # per segment: the static FEM ribbon of the quasi-static st
 N_SNAPSHOTS = 41  # stress snapshots per run, evenly spaced in time
 
 
-def simulate_transit(cfg: DictConfig, build_model) -> xr.Dataset:
-    """The run of a validated ``cfg`` with ``climber.motion=transit`` (``build_model``: cfg, Params -> Model)."""
+def simulate_transit(cfg: DictConfig) -> xr.Dataset:
+    """The run of a validated ``cfg`` with ``climber.motion=transit``."""
     p = to_params(cfg)
     c, s = cfg.climber, cfg.sim
     model = build_model(cfg, p.with_(m_e=0.0))  # the ribbon; the climbers move on it
