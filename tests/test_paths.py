@@ -1,5 +1,5 @@
 """Every (system, path) pair on the same states: the compiled C callback, called with the arguments its solver
-packs, against the Python reference of the same system, with and without the J2 force (1e-12 of each block's
+packs (sepipe.physics.runtime.kernel_args), against the Python reference of the same system, with and without the J2 force (1e-12 of each block's
 scale: the two differ only in the order of their sums and in M^-1 folded into the compiled matrices).
 """
 from __future__ import annotations
@@ -12,7 +12,7 @@ from sepipe.physics.control import actuator
 from sepipe.physics.control import kernels as actuator_kernels
 from sepipe.physics.discretization import assumed_modes
 from sepipe.physics.transit import climbers
-from sepipe.physics.runtime import cyrk_c
+from sepipe.physics.runtime import kernel_args
 from sepipe.physics.discretization import fem
 from sepipe.physics.longitudinal import integrate
 from sepipe.physics.longitudinal import kernels
@@ -52,7 +52,7 @@ def free_assumed_modes(p):
     model = assumed_modes.build(p, 6, basis="legendre_log")
     y, n = _state(model.n), model.n
     ref = integrate.make_rhs(model, loads=(lambda t, q: np.zeros(n),))(100.0, y)  # the Python composition
-    fast = kernels.rhs_c(100.0, y, cyrk_c.pack(2 * n, *integrate._compiled_args(model)))
+    fast = kernels.rhs_c(100.0, y, kernel_args.pack("longitudinal", 2 * n, *integrate._compiled_args(model)))
     return fast, ref, [slice(0, n), slice(n, 2 * n)]
 
 
@@ -78,7 +78,7 @@ def _control(p, site):
     v = _state(n1)[n1:]
     y = np.concatenate([x, v, sy.initial_sensor(x[:-1], x[-1]) + RNG.normal(0, 50.0, sy.lags), [0.0]])
     ref = sy.rhs(100.0, y)
-    fast = actuator_kernels.rhs_c(100.0, y, cyrk_c.pack(y.size, *actuator.compiled_args(sy)))
+    fast = actuator_kernels.rhs_c(100.0, y, kernel_args.pack("actuator", y.size, *actuator.compiled_args(sy)))
     lags = slice(2 * n1, 2 * n1 + sy.lags)  # rates (k / tau)(T_prev - z): differences of tensions ~ 1e5 N
     return fast, ref, [slice(0, n1), slice(n1, 2 * n1), (lags, sy.lags / sy.fb.delay_s * np.max(np.abs(y[lags]))),
                        slice(-1, None)]
@@ -110,7 +110,7 @@ def transit(p):
     qdd, F, P = sy.evaluate(t, y[:n], y[n:2 * n], segs)
     ref = np.concatenate([y[n:2 * n], qdd, P])
     path = transit_solve._Cyrk(sy)
-    fast = transit_kernels.rhs_c(t, y, cyrk_c.pack(y.size, *path._args(segs, ta, tb)))
+    fast = transit_kernels.rhs_c(t, y, kernel_args.pack("transit", y.size, *path._args(segs, ta, tb)))
     return fast, ref, [slice(0, n), slice(n, 2 * n), slice(2 * n, None)]
 
 
@@ -126,7 +126,7 @@ def controlled_transit(p):
     qdd, Fc, powers = sy.evaluate(t, y[:n], y[n:2 * n], segs)
     ref = np.concatenate([y[n:2 * n], qdd, powers])
     path = transit_solve._CyrkControlled(sy)
-    fast = transit_kernels.controlled_rhs_c(t, y, cyrk_c.pack(y.size, *path._args(segs, ta, tb)))
+    fast = transit_kernels.controlled_rhs_c(t, y, kernel_args.pack("controlled_transit", y.size, *path._args(segs, ta, tb)))
     return fast, ref, [slice(0, n), slice(n, 2 * n), slice(2 * n, None)]
 
 
@@ -137,7 +137,7 @@ def _planar_free(p, out_of_plane):
     ref = pm.rhs(100.0, y)
     fixed, packed = planar_solve.kernel_arrays(pm)
     m, seg, prof = planar_solve._no_climbers()
-    fast = planar_kernels.rhs_c(100.0, y, cyrk_c.pack(y.size, *fixed, m, seg, prof, *packed))
+    fast = planar_kernels.rhs_c(100.0, y, kernel_args.pack("planar", y.size, *fixed, m, seg, prof, *packed))
     return fast, ref, [slice(0, n), slice(n, 2 * n)]
 
 
@@ -161,7 +161,7 @@ def planar_transit(p):
     qdd, G, P = sy.evaluate(t, y[:n], y[n:2 * n], segs)
     ref = np.concatenate([y[n:2 * n], qdd, P])
     path = planar_solve.CyrkPlanar(sy)
-    fast = planar_kernels.rhs_c(t, y, cyrk_c.pack(y.size, *path._args(segs, ta, tb)))
+    fast = planar_kernels.rhs_c(t, y, kernel_args.pack("planar", y.size, *path._args(segs, ta, tb)))
     return fast, ref, [slice(0, n), slice(n, 2 * n), slice(2 * n, None)]
 
 

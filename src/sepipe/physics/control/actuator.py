@@ -41,7 +41,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
-from ..runtime import clock
+from ..runtime import clock, kernel_args
 from .. import forces
 from .. import design
 from ..discretization.model import Model
@@ -301,7 +301,7 @@ def simulate(system: ActuatorSystem, x0, t_eval, rtol: float = 1e-9, atol=1e-4, 
         from ..runtime import cyrk_c
 
         res = cyrk_c.solve(actuator_kernels.rhs_c, (t_eval[0], t_eval[-1]), y0, t_eval,
-                           cyrk_c.pack(y0.size, *compiled_args(system)), rtol, atol)
+                           kernel_args.pack("actuator", y0.size, *compiled_args(system)), rtol, atol)
         X, ok = res.y, res.success
         calls, name = int(12 * res.steps_taken), f"CyRK {CyRK.__version__} DOP853 + numba RHS"
     if not (ok and X.shape == (y0.size, t_eval.size) and np.all(np.isfinite(X))):

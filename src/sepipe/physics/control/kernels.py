@@ -11,7 +11,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from ..runtime import cyrk_c
+from ..runtime import cyrk_c, unpack
 from .. import forces
 
 
@@ -54,17 +54,6 @@ def rhs_inplace(dy, t, y, r0, J, w, shift, K, g_el, Minv, alpha, fp, law, lags):
 @cyrk_c.cfunc
 def rhs_c(dy_ptr, t, y_ptr, args_ptr):
     """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.runtime.cyrk_c.solve`; arguments packed by
-    :func:`sepipe.physics.runtime.cyrk_c.pack` in its order (r0, J, w, shift, K, g_el, Minv, alpha, fp, law, lags)."""
+    :func:`sepipe.physics.runtime.kernel_args.pack` as its ``SPECS["actuator"]`` describes them."""
     dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
-    r0, o = cyrk_c.vec(a, cyrk_c.FIRST)
-    J, o = cyrk_c.mat(a, o)
-    w, o = cyrk_c.vec(a, o)
-    shift, o = cyrk_c.vec(a, o)
-    K, o = cyrk_c.mat(a, o)
-    g_el, o = cyrk_c.vec(a, o)
-    Minv, o = cyrk_c.mat(a, o)
-    alpha, o = cyrk_c.vec(a, o)
-    fp, o = cyrk_c.vec(a, o)
-    law, o = cyrk_c.vec(a, o)
-    lags, o = cyrk_c.scalar(a, o)
-    rhs_inplace(dy, t, y, r0, J, w, shift, K, g_el, Minv, alpha, fp, law, int(lags))
+    rhs_inplace(dy, t, y, *unpack.actuator(a))

@@ -2,8 +2,8 @@
 the Python rows (:class:`Rows`, :func:`rows_for`: assumed modes of every family, FEM) and their compiled form for the
 kernels (:func:`pack_rows` packs a family: per segment, either the sine family (wavenumbers) or a Legendre series
 (coefficients of psi, d psi/d eta, d^2 psi/d eta^2 in P_0..P_D of x = 2 eta - 1) with the optional log-radius map
-eta(xi) of ``legendre_log``; :func:`jet` evaluates it in numba; :func:`unpack_rows` reads it back from packed
-kernel arguments). The transit and planar climbers use both. SI units.
+eta(xi) of ``legendre_log``; :func:`jet` evaluates it in numba; the kernels read it back as
+:data:`sepipe.physics.runtime.kernel_args.SPECS` describes). The transit and planar climbers use both. SI units.
 """
 from __future__ import annotations
 
@@ -15,7 +15,6 @@ import numpy as np
 from numpy.polynomial import legendre as npleg
 
 from ..params import Params
-from ..runtime import cyrk_c
 from . import bases, fem
 from .model import Model
 
@@ -231,21 +230,3 @@ def jet(s, seg, kind, beta, wav, coef, end, L01, L02):
         _family(kind[1], beta[1], wav[1], coef[1], (s - L01) / L02, v, dv, ddv)
         j[:N], j[N:], dj[N:], ddj[N:] = end, v, dv / L02, ddv / (L02 * L02)
     return j, dj, ddj
-
-
-@numba.njit(cache=True)
-def unpack_rows(a, o):
-    """From offset ``o`` of packed arguments, the tail every climber kernel shares (this module's and
-    :func:`sepipe.physics.planar.kernels.rhs_c`): Minv, the climbers (m, seg, prof) and the packed rows with
-    geo (kind, beta, wav, coef, end, geo); and the next offset."""
-    Minv, o = cyrk_c.mat(a, o)
-    m, o = cyrk_c.vec(a, o)
-    seg, o = cyrk_c.ints(a, o)
-    prof, o = cyrk_c.mat(a, o)
-    kind, o = cyrk_c.ints(a, o)
-    beta, o = cyrk_c.vec(a, o)
-    wav, o = cyrk_c.mat(a, o)
-    coef, o = cyrk_c.arr4(a, o)
-    end, o = cyrk_c.vec(a, o)
-    geo, o = cyrk_c.vec(a, o)
-    return (Minv, m, seg, prof, kind, beta, wav, coef, end, geo), o

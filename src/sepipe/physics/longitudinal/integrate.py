@@ -10,7 +10,7 @@ import scipy.linalg as sla
 import scipy.sparse.linalg as spla
 from scipy.integrate import solve_ivp
 
-from ..runtime import clock
+from ..runtime import clock, kernel_args
 from .. import forces
 from ..discretization.model import Model
 
@@ -129,7 +129,8 @@ def _integrate_cyrk(model: Model, y0, duration_s, t_eval, rtol, atol) -> Traject
     from .kernels import rhs_c
 
     n = model.n
-    res = cyrk_c.solve(rhs_c, (0.0, duration_s), y0, t_eval, cyrk_c.pack(2 * n, *_compiled_args(model)), rtol, atol)
+    res = cyrk_c.solve(rhs_c, (0.0, duration_s), y0, t_eval, kernel_args.pack("longitudinal", 2 * n, *_compiled_args(model)),
+                       rtol, atol)
     if not res.success or res.y.shape != (2 * n, t_eval.size) or not np.all(np.isfinite(res.y)):
         raise RuntimeError(f"integration failed (cyrk DOP853, rtol={rtol:g}): {res.message}")
     clock.reached(duration_s)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from ..runtime import cyrk_c
+from ..runtime import cyrk_c, unpack
 from .. import forces
 
 
@@ -30,17 +30,10 @@ def rhs_inplace(dy, t, y, r0, J, w, A, b, C, fp):
 
 @cyrk_c.cfunc
 def rhs_c(dy_ptr, t, y_ptr, args_ptr):
-    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.runtime.cyrk_c.solve`; arguments packed by
-    :func:`sepipe.physics.runtime.cyrk_c.pack` in the order r0, J, w, A, b, C, fp."""
+    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.runtime.cyrk_c.solve`; its arguments packed and
+    read as :data:`sepipe.physics.runtime.kernel_args.SPECS` ``["longitudinal"]`` describes them."""
     dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
-    r0, o = cyrk_c.vec(a, cyrk_c.FIRST)
-    J, o = cyrk_c.mat(a, o)
-    w, o = cyrk_c.vec(a, o)
-    A, o = cyrk_c.mat(a, o)
-    b, o = cyrk_c.vec(a, o)
-    C, o = cyrk_c.mat(a, o)
-    fp, o = cyrk_c.vec(a, o)
-    rhs_inplace(dy, t, y, r0, J, w, A, b, C, fp)
+    rhs_inplace(dy, t, y, *unpack.longitudinal(a))
 
 
 @numba.njit(cache=True)

@@ -16,7 +16,8 @@ import numpy as np
 
 from ..runtime import cyrk_c
 from .. import forces
-from ..transit.kernels import jet, unpack_rows
+from ..runtime import unpack
+from ..transit.kernels import jet
 
 NF, FIELD = 4, 5  # geo[NF] = n_fields, geo[FIELD:] = fp
 
@@ -143,13 +144,7 @@ def outputs(ts, Y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, 
 
 @cyrk_c.cfunc
 def rhs_c(dy_ptr, t, y_ptr, args_ptr):
-    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.runtime.cyrk_c.solve`, its arguments after
-    (dy, t, y) :func:`sepipe.physics.runtime.cyrk_c.pack`-ed in the same order."""
+    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.runtime.cyrk_c.solve` (arguments:
+    :data:`sepipe.physics.runtime.kernel_args.SPECS` ``["planar"]``)."""
     dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
-    r0, o = cyrk_c.vec(a, cyrk_c.FIRST)
-    J, o = cyrk_c.mat(a, o)
-    w, o = cyrk_c.vec(a, o)
-    D, o = cyrk_c.mat(a, o)
-    cel, o = cyrk_c.vec(a, o)
-    rows, _ = unpack_rows(a, o)
-    rhs_inplace(dy, t, y, r0, J, w, D, cel, *rows)
+    rhs_inplace(dy, t, y, *unpack.planar(a))

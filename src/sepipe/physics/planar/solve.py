@@ -14,7 +14,7 @@ import scipy
 import scipy.linalg as sla
 from scipy.integrate import solve_ivp
 
-from ..runtime import clock
+from ..runtime import clock, kernel_args
 from ..transit import kernels as tk
 from ..longitudinal.integrate import BACKENDS, Trajectory
 from .model import PlanarModel
@@ -91,7 +91,7 @@ def integrate_free(pm: PlanarModel, q0, qdot0, duration_s: float, n_out: int, rt
         fixed, packed = kernel_arrays(pm)
         m, seg, prof = _no_climbers()
         res = cyrk_c.solve(pk.rhs_c, (0.0, float(duration_s)), y0, t_eval,
-                           cyrk_c.pack(y0.size, *fixed, m, seg, prof, *packed), rtol, atol)
+                           kernel_args.pack("planar", y0.size, *fixed, m, seg, prof, *packed), rtol, atol)
         if not res.success or res.y.shape != (2 * n, n_out) or not np.all(np.isfinite(res.y)):
             raise RuntimeError(f"integration failed (cyrk DOP853, rtol={rtol:g}): {res.message}")
         clock.reached(duration_s)
@@ -130,7 +130,7 @@ class CyrkPlanar:
     def solve(self, segs, ta, tb, y, t_eval, rtol, atol):
         from ..runtime import cyrk_c
 
-        res = cyrk_c.solve(self.pk.rhs_c, (ta, tb), y, t_eval, cyrk_c.pack(y.size, *self._args(segs, ta, tb)),
+        res = cyrk_c.solve(self.pk.rhs_c, (ta, tb), y, t_eval, kernel_args.pack("planar", y.size, *self._args(segs, ta, tb)),
                            rtol, atol)
         ok = res.success and res.y.shape == (y.size, t_eval.size)
         return (res.y if ok else None), int(12 * res.steps_taken), res.message

@@ -17,8 +17,8 @@ import numba
 import numpy as np
 
 from .. import forces
-from ..discretization.rows import LEGENDRE, SINE, jet, pack_rows, unpack_rows  # noqa: F401 (re-exported)
-from ..runtime import cyrk_c
+from ..discretization.rows import LEGENDRE, SINE, jet, pack_rows  # noqa: F401 (re-exported)
+from ..runtime import cyrk_c, unpack
 
 FIELD = 4  # geo[FIELD:] is the force field fp
 
@@ -159,36 +159,16 @@ def outputs(ts, Y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef,
     return out
 
 
-@numba.njit(cache=True)
-def unpack(a):
-    """The arguments of :func:`rhs_inplace` after (dy, t, y) from their :func:`sepipe.physics.runtime.cyrk_c.pack`-ed
-    array, and the offset of what follows them (the extra arguments of :func:`controlled_rhs_inplace`)."""
-    r0, o = cyrk_c.vec(a, cyrk_c.FIRST)
-    J, o = cyrk_c.mat(a, o)
-    w, o = cyrk_c.vec(a, o)
-    A, o = cyrk_c.mat(a, o)
-    b, o = cyrk_c.vec(a, o)
-    C, o = cyrk_c.mat(a, o)
-    rows, o = unpack_rows(a, o)
-    return (r0, J, w, A, b, C) + rows, o
-
-
 @cyrk_c.cfunc
 def rhs_c(dy_ptr, t, y_ptr, args_ptr):
-    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.runtime.cyrk_c.solve` (arguments: :func:`unpack`)."""
+    """:func:`rhs_inplace` as a C callback of :func:`sepipe.physics.runtime.cyrk_c.solve` (arguments:
+    :data:`sepipe.physics.runtime.kernel_args.SPECS` ``["transit"]``)."""
     dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
-    args, _ = unpack(a)
-    rhs_inplace(dy, t, y, *args)
+    rhs_inplace(dy, t, y, *unpack.transit(a))
 
 
 @cyrk_c.cfunc
 def controlled_rhs_c(dy_ptr, t, y_ptr, args_ptr):
-    """:func:`controlled_rhs_inplace` as a C callback: :func:`unpack`'s arguments, then on_b, law, ref_s,
-    ref_dT."""
+    """:func:`controlled_rhs_inplace` as a C callback (arguments: ``SPECS["controlled_transit"]``)."""
     dy, y, a = cyrk_c.views(dy_ptr, t, y_ptr, args_ptr)
-    args, o = unpack(a)
-    on_b, o = cyrk_c.scalar(a, o)
-    law, o = cyrk_c.vec(a, o)
-    ref_s, o = cyrk_c.mat(a, o)
-    ref_dT, o = cyrk_c.mat(a, o)
-    controlled_rhs_inplace(dy, t, y, *args, on_b, law, ref_s, ref_dT)
+    controlled_rhs_inplace(dy, t, y, *unpack.controlled_transit(a))

@@ -13,7 +13,7 @@ import numpy as np
 import scipy.linalg as sla
 from scipy.integrate import solve_ivp
 
-from ..runtime import clock
+from ..runtime import clock, kernel_args
 from .climbers import TransitSystem
 
 BACKENDS = ("auto", "scipy", "cyrk")
@@ -119,7 +119,7 @@ class _Cyrk:
         self.packed = tk.pack_rows(basis, N, first, ratio) + (
             np.concatenate([[p.L01, p.L02, p.R, system.one], system.fp]),) + tuple(extra)
         self.name = f"CyRK {CyRK.__version__} DOP853 + numba {numba.__version__} RHS"
-        self.kernel = tk.rhs_c  # rhs_inplace as a C callback (cyrk_c)
+        self.kernel, self.spec = tk.rhs_c, "transit"  # rhs_inplace as a C callback (cyrk_c), its arguments
 
     def _args(self, segs, ta, tb):
         return self.fixed + (np.asarray(segs, dtype=np.int64), interval_profiles(self.system.transits, ta, tb)) \
@@ -127,7 +127,7 @@ class _Cyrk:
 
     def solve(self, segs, ta, tb, y, t_eval, rtol, atol):
         cyrk_c = self.tk.cyrk_c
-        res = cyrk_c.solve(self.kernel, (ta, tb), y, t_eval, cyrk_c.pack(y.size, *self._args(segs, ta, tb)),
+        res = cyrk_c.solve(self.kernel, (ta, tb), y, t_eval, kernel_args.pack(self.spec, y.size, *self._args(segs, ta, tb)),
                            rtol, atol)
         ok = res.success and res.y.shape == (y.size, t_eval.size)
         # CyRK counts steps: DOP853 takes 12 stage evaluations per accepted step (a lower bound)
@@ -148,7 +148,7 @@ class _CyrkControlled(_Cyrk):
 
     def __init__(self, system):
         super().__init__(system, system.compiled_family, system.kernel_args())
-        self.kernel = self.tk.controlled_rhs_c
+        self.kernel, self.spec = self.tk.controlled_rhs_c, "controlled_transit"
 
     def outputs(self, segs, ta, tb, ts, Y):
         return _Scipy(self.system).outputs(segs, ta, tb, ts, Y)
