@@ -18,13 +18,14 @@ import numpy as np
 import pandas as pd
 import yaml
 
+from ..analysis.catalog_rows import ACTUATORS
+from ..analysis.catalog_rows import number as _float
 from ..analysis.control_metrics import SETTLED_KM, station_oscillation
 from .style import figure, save
 
 __all__ = ["ACTUATORS", "RUN_SETTINGS", "best_gains", "plot_controlled", "plot_damping", "run_limits",
            "run_settings", "with_run_settings"]
 
-ACTUATORS = ("anchor", "counterweight")
 LIMIT_KEYS = ("max_stroke_km", "max_rate_m_s", "centering_h")
 RUN_SETTINGS = LIMIT_KEYS + ("control_gain_optimal",)  # the columns :func:`with_run_settings` adds
 COLORS = {"none": "0.25", "anchor": "C0", "counterweight": "C3"}  # a run's colour by its actuator
@@ -91,12 +92,6 @@ def with_run_settings(cat: pd.DataFrame, opener=None) -> pd.DataFrame:
                 out.at[i, key] = value
     return out
 
-
-def _float(x) -> float:
-    try:
-        return float(x)
-    except (TypeError, ValueError):
-        return math.nan
 
 
 def best_gains(best) -> dict:

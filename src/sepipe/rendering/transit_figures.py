@@ -13,6 +13,7 @@ import pandas as pd
 import yaml
 from matplotlib.colors import TwoSlopeNorm
 
+from ..analysis.catalog_rows import case_rows as _case
 from .style import column, figure, save
 
 __all__ = ["plot_amplitudes", "plot_stress", "plot_timeline"]
@@ -77,10 +78,6 @@ def plot_timeline(datasets, labels, path) -> Path:
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8, loc="best")
     return save(fig, path, formats=("png",), dpi=120)[0]
-
-
-def _case(catalog: pd.DataFrame, case: str) -> pd.DataFrame:
-    return catalog[catalog["case"] == case] if "case" in catalog else catalog.iloc[:0]
 
 
 def _amplitude_panel(ax, df: pd.DataFrame, x, xlabel: str, title: str, case: str) -> bool:

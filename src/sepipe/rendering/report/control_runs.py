@@ -23,7 +23,10 @@ import pandas as pd
 
 from ...analysis.control_metrics import SETTLED_KM
 from ...pipeline.schema import ControlConfig
-from ..control_figures import ACTUATORS, RUN_SETTINGS, best_gains
+from ...analysis.catalog_rows import ACTUATORS
+from ...analysis.catalog_rows import case_rows as _rows
+from ...analysis.catalog_rows import cell as _num
+from ..control_figures import RUN_SETTINGS, best_gains
 from ..markdown import fmt, md_table
 from .prose import fill, join
 
@@ -50,13 +53,6 @@ def default_settings() -> dict:
     return {k: float(getattr(c, k)) for k in SETTINGS}
 
 
-def _num(row, key) -> float:
-    try:
-        return float(row.get(key, math.nan))
-    except (TypeError, ValueError):
-        return math.nan
-
-
 def _actuator(row) -> str:
     a = str(row.get("control_actuator", "none"))
     return "none" if a in ("", "nan", "None") else a
@@ -65,10 +61,6 @@ def _actuator(row) -> str:
 def _controlled(rows: pd.DataFrame) -> pd.Series:
     act = rows["control_actuator"] if "control_actuator" in rows else pd.Series(np.nan, index=rows.index)
     return act.notna() & ~act.astype(str).isin(["none", "", "nan"])
-
-
-def _rows(cat: pd.DataFrame, case: str) -> pd.DataFrame:
-    return cat[cat["case"] == case] if "case" in cat else cat.iloc[:0]
 
 
 def _name(row) -> str:

@@ -8,12 +8,12 @@ import math
 
 import pandas as pd
 
+from ...analysis.catalog_rows import ACTUATORS
 from ..markdown import fmt, md_table
 from .prose import fill
 
 T = "control"
 CASE = "control_transit"
-ACTUATORS = ("anchor", "counterweight")
 HEADERS = ("run", "actuator", "gain", "largest oscillation (km)", "left after arrival (km)", "left at the end (km)",
            "peak stroke (km)",
            "peak rate (m/s)", "peak power (kW)", "actuator work (GJ)", "drive work (GJ)")

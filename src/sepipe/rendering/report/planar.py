@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from ...analysis.catalog_rows import case_rows as _case
 from ..markdown import fmt, md_table
 from .prose import fill
 
@@ -26,12 +27,6 @@ def _converged(values: np.ndarray, tol_pct: float = TOL_PCT) -> int | None:
         if np.all(rel[i:] < tol_pct):
             return i
     return None
-
-
-def _case(cat: pd.DataFrame, case: str, by: str | None = None) -> pd.DataFrame:
-    """The rows of ``case``, sorted by column ``by`` when there are any."""
-    df = cat[cat["case"] == case] if "case" in cat else cat.iloc[0:0]
-    return df.sort_values(by) if by is not None and not df.empty else df
 
 
 def modes_text(periods: pd.DataFrame, conv: pd.DataFrame, station_t: float) -> str:

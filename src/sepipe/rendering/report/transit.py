@@ -12,6 +12,7 @@ import math
 import numpy as np
 import pandas as pd
 
+from ...analysis.catalog_rows import case_rows as _rows
 from ..markdown import fmt, md_table
 from ..transit_figures import REFERENCE_MASS_KG, REFERENCE_SPEED_KM_H
 from .presets import ground_tension, spin_rate
@@ -23,11 +24,6 @@ T = "transit"
 G0 = 9.80665  # m/s^2, standard gravity: the climber's weight at the ground, for the slack estimate
 LINEAR_TOLERANCE = 0.15  # |power-law exponent - 1| called "about linear"
 HALF_PERIOD_TOLERANCE = 0.1  # best pair spacing within this many periods of 1/2: "cancels"
-
-
-def _rows(cat: pd.DataFrame, case: str, by: str | None = None) -> pd.DataFrame:
-    rows = cat[cat["case"] == case] if "case" in cat else cat.iloc[:0]
-    return rows.sort_values(by) if by and not rows.empty else rows
 
 
 def _reference(cat: pd.DataFrame):
