@@ -34,3 +34,8 @@ def initial_state(cfg: DictConfig, model: Model, eq_q: np.ndarray, mo) -> tuple[
     first = None if mo is None else mo.shapes[:, 0]
     return physics_initial_state(model, eq_q, first, start=Initial(s.initial).value,
                                  station_offset_m=s.initial_station_offset_km * KM, shape=Shape(s.initial_shape).value)
+
+
+def climber_masses(cfg: DictConfig) -> np.ndarray:
+    """The masses (kg) of the climbers in transit, one per :func:`sepipe.pipeline.validation.transits` motion."""
+    return np.full(int(cfg.climber.count), float(cfg.climber.mass_kg))

@@ -8,6 +8,7 @@ from omegaconf import DictConfig
 from ..physics import design
 from ..physics import forces
 from ..physics.params import HOUR, KM, TONNE, Params, geo_radius
+from .schema import Motion
 
 
 def _base(cfg: DictConfig) -> dict:
@@ -60,11 +61,15 @@ def unstretched_length_km(cfg: DictConfig) -> float:
 
 
 def to_params(cfg: DictConfig) -> Params:
-    """SI parameters of a case; m_c from eq. (2.13) when ``counterweight.mass_t`` is null, times scale."""
+    """SI parameters of a case; m_c from eq. (2.13) when ``counterweight.mass_t`` is null, times scale.
+
+    ``m_e`` is the thesis' static climber (eq. 3.6, ``climber.motion=static``); climbers in transit are not part of
+    the ribbon's parameters (their masses: :func:`sepipe.pipeline.build.climber_masses`), so m_e = 0 for them."""
     b = _base(cfg)
     b.pop("L")
     env = cfg.get("environment") or {}
-    p = Params(**b, m_s=cfg.station.mass_t * TONNE, m_c=0.0, m_e=cfg.climber.mass_kg,
+    static = Motion(cfg.climber.motion) is Motion.static
+    p = Params(**b, m_s=cfg.station.mass_t * TONNE, m_c=0.0, m_e=cfg.climber.mass_kg if static else 0.0,
                d_e=cfg.climber.position_km * KM, climber_inertia=bool(cfg.climber.radial_inertia),
                j2=forces.J2_EARTH if env.get("j2", False) else 0.0, j2_radius=forces.J2_RADIUS)
     m_c = design.counterweight_mass(p) if cfg.counterweight.mass_t is None else cfg.counterweight.mass_t * TONNE

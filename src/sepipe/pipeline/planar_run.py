@@ -42,7 +42,7 @@ from ..physics.planar.solve import diagnostics, integrate_free
 from ..physics.planar.transit import PlanarTransitSystem
 from ..physics.params import HOUR, KM
 from ..physics.longitudinal.statics import solve_equilibrium
-from .build import build_model
+from .build import build_model, climber_masses
 from .build import initial_state as longitudinal_start
 from .dataset import _var, cf_coordinate, run_dataset
 from .parameters import to_params
@@ -137,7 +137,7 @@ def simulate_planar(cfg: DictConfig) -> xr.Dataset:
     p = to_params(cfg)
     s, c = cfg.sim, cfg.climber
     transit = Motion(c.motion) is Motion.transit
-    base = build_model(cfg, p.with_(m_e=0.0)) if transit else build_model(cfg)
+    base = build_model(cfg, p)  # with climbers in transit, to_params gives the ribbon no static climber
     pm = PlanarModel(base, out_of_plane=bool(cfg.model.out_of_plane))
     eq = solve_equilibrium(base)
     modes = compute_modes(cfg, base, eq.q)
@@ -145,7 +145,7 @@ def simulate_planar(cfg: DictConfig) -> xr.Dataset:
     if transit:
         basis = "sine" if Method(cfg.model.method) is Method.fem else Basis(cfg.model.basis).value
         moves = transits(cfg)
-        system = PlanarTransitSystem(pm, climbers.rows_for(base, basis), moves, [p.m_e] * len(moves))
+        system = PlanarTransitSystem(pm, climbers.rows_for(base, basis), moves, climber_masses(cfg))
         check_lateral_stability(cfg, system, eq.q)
         if Initial(s.initial) is Initial.equilibrium:
             parked = system.parked([tr.start_m for tr in moves])

@@ -36,7 +36,7 @@ from ..physics.transit import stress as transit_stress
 from ..physics.longitudinal.integrate import Trajectory
 from ..physics.params import HOUR, KM
 from ..physics.longitudinal.statics import solve_equilibrium
-from .build import build_model
+from .build import build_model, climber_masses
 from .dataset import _var, cf_coordinate, run_dataset
 from .parameters import to_params
 from . import control_run
@@ -53,13 +53,13 @@ def simulate_transit(cfg: DictConfig) -> xr.Dataset:
     """The run of a validated ``cfg`` with ``climber.motion=transit``."""
     p = to_params(cfg)
     c, s = cfg.climber, cfg.sim
-    model = build_model(cfg, p.with_(m_e=0.0))  # the ribbon; the climbers move on it
+    model = build_model(cfg, p)  # the ribbon; the climbers move on it (to_params gives no static climber)
     basis = "sine" if Method(cfg.model.method) is Method.fem else Basis(cfg.model.basis).value
     moves = transits(cfg)
-    system = climbers.TransitSystem(model, climbers.rows_for(model, basis), moves, [p.m_e] * len(moves))
+    system = climbers.TransitSystem(model, climbers.rows_for(model, basis), moves, climber_masses(cfg))
     eq = solve_equilibrium(model)
     if Initial(s.initial) is Initial.equilibrium:  # every climber parked at its start
-        parked = build_model(cfg, p.with_(m_e=p.m_e * len(moves), d_e=c.start_km * KM, climber_inertia=True))
+        parked = build_model(cfg, p.with_(m_e=c.mass_kg * len(moves), d_e=c.start_km * KM, climber_inertia=True))
         q0 = solve_equilibrium(parked).q
     else:
         q0 = np.zeros(model.n)
@@ -145,5 +145,5 @@ def _add_actuator(ds, moving, act, optimal, run, station_qs):
 
 def _fine(p, moves, masses) -> climbers.TransitSystem:
     """The climbers on a FEM ribbon of FINE_ELEMENTS elements per segment (the quasi-static stress)."""
-    ribbon = fem.build(p.with_(m_e=0.0), FINE_ELEMENTS)
+    ribbon = fem.build(p, FINE_ELEMENTS)  # p: a ribbon without a static climber
     return climbers.TransitSystem(ribbon, climbers.fem_rows(p, FINE_ELEMENTS), moves, masses)
