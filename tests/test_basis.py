@@ -111,7 +111,7 @@ def test_slopes_are_derivatives_and_end_values_are_values_at_one(p_consistent, b
 
 
 def test_unknown_basis_is_rejected(p_consistent):
-    with pytest.raises(ValueError, match="model.basis"):
+    with pytest.raises(ValueError, match="basis: must be one of"):
         assumed_modes.build(p_consistent, 3, basis="chebyshev")
     with pytest.raises(ConfigCompositionException):  # Hydra: not a member of the Basis enum
         sepipe.compose(["model.basis=chebyshev"])

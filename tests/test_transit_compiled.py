@@ -62,7 +62,7 @@ def test_compiled_equals_python_for_two_climbers_crossing_the_station(params):
 def test_cyrk_on_a_fem_ribbon_is_refused(params):
     ribbon = fem.build(params, 20)
     system = climbers.TransitSystem(ribbon, climbers.rows_for(ribbon), [Transit(1e6, 2e6, 50.0, 60.0)], [100.0])
-    with pytest.raises(ValueError, match="sim.backend"):
+    with pytest.raises(ValueError, match="backend: cyrk needs"):
         transit_solve.simulate(system, np.zeros(ribbon.n), np.zeros(ribbon.n), 60.0, 3, backend="cyrk")
     run = transit_solve.simulate(system, np.zeros(ribbon.n), np.zeros(ribbon.n), 60.0, 3)  # auto: scipy
     assert "scipy" in run.integrator

@@ -32,8 +32,12 @@ def initial_state(cfg: DictConfig, model: Model, eq_q: np.ndarray, mo) -> tuple[
     """Initial (q, qdot) of ``cfg.sim`` (:func:`sepipe.physics.longitudinal.initial.initial_state`, offset in km)."""
     s = cfg.sim
     first = None if mo is None else mo.shapes[:, 0]
-    return physics_initial_state(model, eq_q, first, start=Initial(s.initial).value,
-                                 station_offset_m=s.initial_station_offset_km * KM, shape=Shape(s.initial_shape).value)
+    try:
+        return physics_initial_state(model, eq_q, first, start=Initial(s.initial).value,
+                                     station_offset_m=s.initial_station_offset_km * KM,
+                                     shape=Shape(s.initial_shape).value)
+    except ValueError as exc:  # the physics names its argument; the user set the key
+        raise ValueError(f"sim.initial_shape: {str(exc).removeprefix('shape: ')}") from exc
 
 
 def climber_masses(cfg: DictConfig) -> np.ndarray:

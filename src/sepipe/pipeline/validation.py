@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 from omegaconf import DictConfig
 
-from ..physics.longitudinal.integrate import BACKENDS, CYRK_NEEDS
+from ..physics.longitudinal.integrate import BACKENDS
 from ..physics.params import KM, check_range
 from ..physics.transit.profile import Transit
 from .parameters import geometry_checks, to_params, unstretched_length_km
@@ -53,7 +53,8 @@ def validate(cfg: DictConfig) -> None:
     if s.backend not in BACKENDS:
         raise ValueError(f"sim.backend: must be one of {', '.join(BACKENDS)} (got {s.backend!r})")
     if s.backend == "cyrk" and (Method(m.method) is not Method.assumed_modes or s.solver != "DOP853"):
-        raise ValueError(f"sim.backend: {CYRK_NEEDS} (got {Method(m.method).value}, {s.solver})")
+        raise ValueError("sim.backend: cyrk needs model.method=assumed_modes and sim.solver=DOP853 "
+                         f"(got {Method(m.method).value}, {s.solver})")
     steps = s.duration_h * 60.0 / s.output_step_min
     if abs(steps - round(steps)) > 1e-9 * max(steps, 1.0):
         raise ValueError(f"sim.output_step_min: must divide sim.duration_h * 60 = {s.duration_h * 60:g} min "

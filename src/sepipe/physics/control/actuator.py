@@ -68,7 +68,7 @@ class Feedback:
 
     def __post_init__(self):
         if self.law not in LAWS:
-            raise ValueError(f"control.law: must be one of {', '.join(LAWS)} (got {self.law!r})")
+            raise ValueError(f"law: must be one of {', '.join(LAWS)} (got {self.law!r})")
         if not (self.gain > 0 and self.centering_s > 0 and self.max_stroke_m > 0 and self.max_rate_m_s > 0):
             raise ValueError("gain, centering_s, max_stroke_m, max_rate_m_s: must be > 0")
         if not (self.delay_s >= 0 and self.stages >= 1):
@@ -107,7 +107,7 @@ class ActuatorSystem:
 
     def __init__(self, model: Model, feedback: Feedback, q_ref, site: str = "anchor"):
         if site not in SITES:
-            raise ValueError(f"control.actuator: must be one of none, {', '.join(SITES)} (got {site!r})")
+            raise ValueError(f"site: must be one of {', '.join(SITES)} (got {site!r})")
         if model.sparse:
             raise ValueError(f"the {site} actuator needs a dense model (model.method=assumed_modes)")
         p = model.params
@@ -282,7 +282,7 @@ def simulate(system: ActuatorSystem, x0, t_eval, rtol: float = 1e-9, atol=1e-4, 
     compiled kernel of :mod:`sepipe.physics.control.kernels`; ``scipy`` calls :meth:`ActuatorSystem.rhs`.
     ``atol``: scalar or one per entry of (x, W). Raises RuntimeError if the solver fails."""
     if backend not in BACKENDS:
-        raise ValueError(f"sim.backend: must be one of {', '.join(BACKENDS)} (got {backend!r})")
+        raise ValueError(f"backend: must be one of {', '.join(BACKENDS)} (got {backend!r})")
     y0 = np.append(np.asarray(x0, dtype=float), 0.0)
     if y0.size != system.size + 1:
         raise ValueError(f"x0: expected {system.size} entries (q, b, qdot, bdot, sensor), got {y0.size - 1}")

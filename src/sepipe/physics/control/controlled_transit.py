@@ -81,7 +81,7 @@ class ControlledTransit(TransitSystem):
 
     def __init__(self, actuator: ActuatorSystem, rows: Rows, transits, masses):
         if actuator.lags:
-            raise ValueError("control.delay_s: a sensor delay with climber.motion=transit is not implemented yet")
+            raise ValueError("actuator: a delayed sensor (lags) on a ribbon with climbers is not implemented yet")
         self.act = actuator
         model = augmented_model(actuator.model, actuator.shift, actuator.site)
         on_b = 1.0 if actuator.site == "anchor" else 0.0

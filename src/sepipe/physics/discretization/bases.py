@@ -171,5 +171,5 @@ def segments(name: str, r_ground: float, r_station: float, r_counterweight: floa
     try:
         make = FAMILIES[name]
     except KeyError:
-        raise ValueError(f"model.basis: must be one of {', '.join(FAMILIES)} (got {name!r})") from None
+        raise ValueError(f"basis: must be one of {', '.join(FAMILIES)} (got {name!r})") from None
     return make(r_ground, r_station, r_counterweight)

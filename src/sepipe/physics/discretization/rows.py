@@ -60,7 +60,7 @@ def _curvature_function(basis: str, lower: bool, radius_ratio: float):
             return (_legendre_curvatures(eta(xi), n, first) * e1[:, None]**2
                     + bases.legendre_slopes(eta(xi), n, first) * e2[:, None])
         return curv
-    raise ValueError(f"model.basis: must be one of {', '.join(bases.FAMILIES)} (got {basis!r})")
+    raise ValueError(f"basis: must be one of {', '.join(bases.FAMILIES)} (got {basis!r})")
 
 
 @dataclass

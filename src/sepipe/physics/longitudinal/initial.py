@@ -31,6 +31,6 @@ def initial_state(model: Model, q_eq: np.ndarray, first_mode: np.ndarray, start:
             vec = np.asarray(first_mode, dtype=float)
         moved = station @ vec
         if abs(moved) < 1e-12 * np.linalg.norm(vec):
-            raise ValueError(f"sim.initial_shape: the {shape} shape does not move the station")
+            raise ValueError(f"shape: the {shape} shape does not move the station")
         q0 = q0 + vec * station_offset_m / moved
     return q0, np.zeros(model.n)

@@ -79,7 +79,6 @@ def make_rhs(model: Model, loads: tuple[Load, ...] = ()):
 
 
 BACKENDS = ("auto", "scipy", "cyrk")
-CYRK_NEEDS = "cyrk needs model.method=assumed_modes and sim.solver=DOP853"
 
 
 def integrate(model: Model, q0, qdot0, duration_s: float, n_out: int, method: str = "DOP853",
@@ -94,14 +93,14 @@ def integrate(model: Model, q0, qdot0, duration_s: float, n_out: int, method: st
     a partial trajectory is never returned.
     """
     if backend not in BACKENDS:
-        raise ValueError(f"sim.backend: must be one of {', '.join(BACKENDS)} (got {backend!r})")
+        raise ValueError(f"backend: must be one of {', '.join(BACKENDS)} (got {backend!r})")
     n = model.n
     y0 = np.concatenate([np.asarray(q0, float), np.asarray(qdot0, float)])
     t_eval = np.linspace(0.0, duration_s, n_out)
     atol = np.concatenate([np.full(n, atol_m), np.full(n, atol_m * 1e-2)])
     fast_ok = not model.sparse and not loads and method == "DOP853"
     if backend == "cyrk" and not fast_ok:
-        raise ValueError(f"sim.backend: {CYRK_NEEDS}, and no time-dependent loads")
+        raise ValueError("backend: cyrk needs a dense model, method DOP853 and no time-dependent loads")
     if backend == "cyrk" or (backend == "auto" and fast_ok):
         return _integrate_cyrk(model, y0, duration_s, t_eval, rtol, atol)
     sol = solve_ivp(clock.tracked(make_rhs(model, loads)), (0.0, duration_s), y0, method=method, t_eval=t_eval,

@@ -75,9 +75,9 @@ def integrate_free(pm: PlanarModel, q0, qdot0, duration_s: float, n_out: int, rt
     Tolerances: ``atol_m`` on displacements, atol_m / 100 s on velocities. Raises RuntimeError if the solver
     fails or returns non-finite values; ``cyrk`` on a FEM ribbon is a ValueError."""
     if backend not in BACKENDS:
-        raise ValueError(f"sim.backend: must be one of {', '.join(BACKENDS)} (got {backend!r})")
+        raise ValueError(f"backend: must be one of {', '.join(BACKENDS)} (got {backend!r})")
     if backend == "cyrk" and pm.sparse:
-        raise ValueError("sim.backend: cyrk needs an assumed-modes ribbon (model.method=assumed_modes)")
+        raise ValueError("backend: cyrk needs a dense (assumed-modes) ribbon")
     if pm.constrain_lateral:
         raise ValueError("integrate_free: a ribbon with constrain_lateral runs on the longitudinal model")
     n = pm.n

@@ -44,7 +44,7 @@ class PlanarTransitSystem:
         p = pm.params
         self.one, self.Om = 1.0 + p.eps0, p.Omega
         if pm.base.sparse:
-            raise ValueError("model.method: the planar transit needs an assumed-modes ribbon for now "
+            raise ValueError("pm: the planar transit needs a dense (assumed-modes) ribbon for now "
                              "(model.method=assumed_modes)")
         self.Minv = sla.cho_solve(sla.cho_factor(pm.base.M), np.eye(pm.base.n))
         self._jet = rows.jet

@@ -165,12 +165,12 @@ def simulate(system: TransitSystem, q0, qdot0, duration_s: float, n_out: int, rt
     Raises RuntimeError if the solver fails or returns non-finite values.
     """
     if backend not in BACKENDS:
-        raise ValueError(f"sim.backend: must be one of {', '.join(BACKENDS)} (got {backend!r})")
+        raise ValueError(f"backend: must be one of {', '.join(BACKENDS)} (got {backend!r})")
     controlled = getattr(system, "compiled_family", None) is not None
     own = getattr(system, "compiled_path", None)  # a system with its own compiled path (the planar ribbon)
     compiled_ok = own is not None or ((system.rows.family is not None or controlled) and not system.model.sparse)
     if backend == "cyrk" and not compiled_ok:
-        raise ValueError("sim.backend: cyrk needs an assumed-modes ribbon (model.method=assumed_modes)")
+        raise ValueError("backend: cyrk needs a dense (assumed-modes) ribbon")
     fast = own or (_CyrkControlled if controlled else _Cyrk)
     path = fast(system) if backend == "cyrk" or (backend == "auto" and compiled_ok) else _Scipy(system)
     n, k = system.model.n, system.m.size
