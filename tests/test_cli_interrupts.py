@@ -19,14 +19,13 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from sepipe.pipeline import files
+from sepipe.pipeline import files, testhooks
 from sepipe.pipeline.files import atomic_output, remove_stale_temporaries, sigint_deferred, write_netcdf
 
 pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"), reason="uses /proc and POSIX signals")
 
 EXE = shutil.which("sepipe-run", path=str(Path(sys.executable).parent)) or "sepipe-run"
 LONG_INTEGRATION = ["sim.duration_h=8000"]  # CyRK DOP853, about 4 s inside one compiled call
-BIG_WRITE = ["sim.output_step_min=0.1", "model.n_xi=1000"]  # 14401 x 1000 fields, about 230 MB, over 1 s to write
 LIMIT_S = 2.0  # measured: 0.04-0.09 s from the signal to the exit
 
 
@@ -46,11 +45,20 @@ def _python_sigint():
         signal.signal(signal.SIGINT, old)
 
 
-def start(tmp_path, extra):
+def start(tmp_path, extra, env=None):
     out = tmp_path / "x.nc"
     proc = subprocess.Popen([EXE, f"output={out}", *extra], cwd=tmp_path, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, preexec_fn=_default_sigint)
+                            stderr=subprocess.PIPE, text=True, preexec_fn=_default_sigint,
+                            env={**os.environ, **(env or {})})
     return proc, out
+
+
+def event(tmp_path, name):
+    """The marker file sepipe-run creates when the event happens (:mod:`sepipe.pipeline.testhooks`), kept out of
+    ``tmp_path`` so that the checks of what the run leaves there see only the run's own files."""
+    folder = tmp_path.parent / f"{tmp_path.name}-events"
+    folder.mkdir(exist_ok=True)
+    return folder / name
 
 
 def wait_for(predicate, proc, timeout=120.0):
@@ -109,9 +117,10 @@ def assert_clean_end(proc, err, elapsed, code, tmp_path, worker=None):
 
 @pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
 def test_interrupt_during_the_compiled_integration(tmp_path, sig, code):
-    proc, _ = start(tmp_path, LONG_INTEGRATION)
-    worker = wait_for(lambda: next((c for c in children(proc.pid) if in_cyrk(c)), None), proc)
-    time.sleep(1.0)  # past the kernel's cache load: inside CyRK's solver (one C call)
+    integrating = event(tmp_path, "integrating")
+    proc, _ = start(tmp_path, LONG_INTEGRATION, {testhooks.INTEGRATING: str(integrating)})
+    wait_for(integrating.exists, proc)  # the solver has written the clock: inside CyRK's solver (one C call)
+    worker = next(c for c in children(proc.pid) if in_cyrk(c))
     assert proc.poll() is None and not list(tmp_path.glob(".*.tmp"))  # still integrating, nothing written yet
     elapsed, err = interrupt(proc, sig)
     assert_clean_end(proc, err, elapsed, code, tmp_path, worker)
@@ -119,10 +128,14 @@ def test_interrupt_during_the_compiled_integration(tmp_path, sig, code):
 
 
 def test_ctrl_c_during_the_netcdf_write_ends_at_once_and_removes_the_temporary(tmp_path):
-    proc, out = start(tmp_path, BIG_WRITE)
-    tmp = wait_for(lambda: next(tmp_path.glob(".x.nc.*.tmp"), None), proc)
-    time.sleep(0.2)  # inside to_netcdf
-    assert proc.poll() is None and tmp.exists()
+    # the run holds inside to_netcdf (xarray's file lock taken) once it has signalled the write, whatever the
+    # machine's speed; waiting for the temporary to appear instead saw the probe of the output's folder, or a
+    # write that had finished by the time a fixed sleep ended (issue 25, item 11)
+    started = event(tmp_path, "write-started")
+    proc, out = start(tmp_path, [], {testhooks.WRITE_STARTED: str(started)})
+    wait_for(started.exists, proc)
+    tmp = Path(started.read_text())
+    assert proc.poll() is None and tmp.exists() and tmp.parent == tmp_path and tmp.stat().st_size > 0
     elapsed, err = interrupt(proc, signal.SIGINT)
     assert_clean_end(proc, err, elapsed, 130, tmp_path)
     assert not out.exists()
@@ -130,8 +143,11 @@ def test_ctrl_c_during_the_netcdf_write_ends_at_once_and_removes_the_temporary(t
 
 def test_a_worker_killed_from_outside_leaves_no_temporary(tmp_path):
     # the OOM killer's SIGKILL: the worker cannot clean up; sepipe-run does, and says so
-    proc, out = start(tmp_path, BIG_WRITE)
-    tmp = wait_for(lambda: next(tmp_path.glob(".x.nc.*.tmp"), None), proc)
+    started = event(tmp_path, "write-started")
+    proc, out = start(tmp_path, [], {testhooks.WRITE_STARTED: str(started)})
+    wait_for(started.exists, proc)
+    tmp = Path(started.read_text())  # the worker's, not the supervisor's probe of the folder
+    assert int(tmp.name.split(".")[-2]) in children(proc.pid)
     os.kill(int(tmp.name.split(".")[-2]), signal.SIGKILL)
     _, err = proc.communicate(timeout=30)
     assert proc.returncode == 128 + signal.SIGKILL and "SIGKILL" in err and len(err.strip().splitlines()) == 1
@@ -172,8 +188,7 @@ def test_a_temporary_is_announced_while_it_may_exist(tmp_path):
 def test_sigint_waits_for_the_block_then_interrupts():
     done = []
     with pytest.raises(KeyboardInterrupt), sigint_deferred():
-        os.kill(os.getpid(), signal.SIGINT)
-        time.sleep(0.05)  # the handler has run: it only took note
+        signal.raise_signal(signal.SIGINT)  # its Python handler runs before the next line: it only takes note
         done.append(True)
     assert done == [True]
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler

@@ -68,7 +68,9 @@ def test_the_line_says_setting_up_then_the_rate_from_the_first_motion_then_the_s
 def test_a_report_prints_after_its_first_interval_and_closes_with_the_wall_time():
     out = io.StringIO()
     with progress.Report("case-a", duration_h=1.0, stream=out, every_s=0.05) as rep:
-        time.sleep(0.3)
+        deadline = time.monotonic() + 30.0  # wait for two lines, not for a time (a busy machine is slow)
+        while rep.lines < 2 and time.monotonic() < deadline:
+            time.sleep(0.01)
     lines = out.getvalue().splitlines()
     assert rep.lines == len(lines) >= 3
     assert all(line.startswith("sepipe-run [case-a]: ") for line in lines)

@@ -242,7 +242,9 @@ class SingleNodeSlurm:
                 os.kill(pid, signal.SIGKILL)
             except ProcessLookupError:
                 pass
-        time.sleep(0.2)
+        deadline = time.monotonic() + 10.0  # SIGKILL is asynchronous: wait until they are gone, not a fixed time
+        while self.leftovers() and time.monotonic() < deadline:
+            time.sleep(0.05)
         return [f"{pid} {_cmdline(pid)}" for pid in self.leftovers()]
 
     def leftovers(self) -> list[int]:

@@ -162,7 +162,7 @@ def _task(cfg) -> None:
     """The Hydra task: validate, simulate, write (one line and exit 2 on a bad value or an unwritable output)."""
     from hydra.core.hydra_config import HydraConfig
 
-    from . import progress
+    from . import progress, testhooks
     from .api import simulate
     from .validation import validate
 
@@ -171,7 +171,7 @@ def _task(cfg) -> None:
         check_output(cfg.output, probe=False)
         out = Path(cfg.output) if cfg.output else Path(HydraConfig.get().runtime.output_dir) / "run.nc"
         label = out.stem if cfg.output else out.parent.name  # a multirun's job: its folder, 0, 1, ...
-        with progress.from_environment(label, cfg.sim.duration_h) as report:
+        with progress.from_environment(label, cfg.sim.duration_h) as report, testhooks.run_events():
             ds = simulate(cfg)  # some bad values show only once the model is built (an unstable equilibrium)
             report.stage("writing the NetCDF")
             try:

@@ -24,6 +24,8 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from . import testhooks
+
 if TYPE_CHECKING:
     import xarray as xr
 
@@ -146,7 +148,7 @@ def sigint_deferred():
 def write_netcdf(ds: xr.Dataset, path) -> Path:
     """Write ``ds`` atomically (:func:`atomic_output`) with the netCDF4 engine; SIGINT waits for the write
     (:func:`sigint_deferred`), then removes the temporary."""
-    with atomic_output(path) as tmp, sigint_deferred():
+    with atomic_output(path) as tmp, sigint_deferred(), testhooks.write_events(tmp):
         ds.to_netcdf(tmp, engine="netcdf4")
     return Path(path)
 
