@@ -17,6 +17,7 @@ from ..physics.params import HOUR, KM, Params
 from ..physics.statics import solve_equilibrium
 from .control_run import simulate_control
 from .dataset import modes_dataset, run_dataset
+from .diagnosis import explain
 from .parameters import to_params
 from .planar_run import compute_modes as compute_planar_modes
 from .planar_run import planar_modes_dataset, simulate_planar
@@ -50,8 +51,14 @@ def modes(cfg: DictConfig) -> xr.Dataset:
     ``mode_label`` (pendulum, lateral, longitudinal, out_of_plane_pendulum, out_of_plane), ``mode_plane`` and
     ``kinetic_fraction`` (:func:`sepipe.pipeline.planar_run.planar_modes_dataset`)."""
     validate(cfg)
-    model = build_model(cfg)
-    eq = solve_equilibrium(model)
+    try:
+        model = build_model(cfg)
+        eq = solve_equilibrium(model)
+    except RuntimeError as exc:
+        err = explain(cfg, exc)
+        if err is None:
+            raise
+        raise err from exc
     if Dynamics(cfg.model.dynamics) is Dynamics.planar:  # in- and out-of-plane, labelled (planar_run)
         return planar_modes_dataset(model, compute_planar_modes(cfg, model, eq.q))
     mo = checked_modes(cfg, model, eq.q, cfg.model.n_linear_modes)
@@ -67,8 +74,21 @@ def initial_state(cfg: DictConfig, model: Model, eq_q: np.ndarray, mo) -> tuple[
 
 
 def simulate(cfg: DictConfig) -> xr.Dataset:
-    """Nonlinear response over ``sim.duration_h`` as a dataset in thesis units (see :mod:`sepipe.pipeline.dataset`)."""
+    """Nonlinear response over ``sim.duration_h`` as a dataset in thesis units (see :mod:`sepipe.pipeline.dataset`).
+
+    A solver's failure (no static equilibrium, a failed integration) caused by a key changed from the case as
+    shipped is a ValueError naming that key (:func:`sepipe.pipeline.diagnosis.explain`)."""
     validate(cfg)
+    try:
+        return _simulate(cfg)
+    except RuntimeError as exc:
+        err = explain(cfg, exc)
+        if err is None:
+            raise
+        raise err from exc
+
+
+def _simulate(cfg: DictConfig) -> xr.Dataset:
     if Dynamics(cfg.model.dynamics) is Dynamics.planar:
         return simulate_planar(cfg, build_model)
     if Motion(cfg.climber.motion) is Motion.transit:

@@ -23,6 +23,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from . import files
+from .paths import check_output, check_run_dirs
 
 SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 INFO_FLAGS = ("help", "hydra_help", "shell_completion")  # Hydra prints something and runs nothing
@@ -95,42 +96,6 @@ def expand(overrides: list[str]) -> list[list[str]]:
     return [list(c) for c in itertools.product(*choices)]
 
 
-def check_output(value, probe: bool = True) -> None:
-    """``output``: null, or a file name ending in .nc in an existing folder this process can write in.
-
-    The folder is not created (a typo must not make folders, at ``/`` when run as root). ``probe``: create and
-    remove the temporary once, which also catches what permissions do not show (a read-only file system, root).
-    Raises ValueError naming ``output``.
-    """
-    if value is None:
-        return
-    text = str(value)
-    if not text.strip():
-        raise ValueError("output: empty; give a file name ending in .nc, or output=null for the default "
-                         "(run.nc in Hydra's run folder)")
-    path = Path(text)
-    if path.is_dir():
-        raise ValueError(f"output: {text!r} is a folder; give a file name ending in .nc, "
-                         f"e.g. output={path / 'run.nc'}")
-    if path.suffix.lower() != ".nc":
-        raise ValueError(f"output: must be a file name ending in .nc (a NetCDF file), got {text!r}")
-    folder = path.parent
-    if not folder.exists():
-        raise ValueError(f"output: the folder {str(folder)!r} does not exist; create it first (got {text!r})")
-    if not folder.is_dir():
-        raise ValueError(f"output: {str(folder)!r} is not a folder (got {text!r})")
-    if path.exists() and not path.is_file():
-        raise ValueError(f"output: {text!r} exists and is not a regular file")
-    if not os.access(folder, os.W_OK | os.X_OK):
-        raise ValueError(f"output: cannot write in the folder {str(folder)!r} (permission denied)")
-    if probe:
-        try:
-            files.probe_writable(path)
-        except OSError as exc:
-            raise ValueError(f"output: cannot write in the folder {str(folder)!r} "
-                             f"({exc.strerror or exc})") from None
-
-
 def prevalidate(argv: list[str], probe: bool = True) -> list[str]:
     """Compose and validate every run, and check ``output``, before any computation; raises on the first bad one.
 
@@ -151,6 +116,7 @@ def prevalidate(argv: list[str], probe: bool = True) -> list[str]:
             raise ValueError("output: must be null in a sweep (each job writes run.nc in its own directory)")
         check_output(cfg.output, probe=probe)
         outputs.append(cfg.output)
+    check_run_dirs(args.overrides, multirun=args.multirun, probe=probe)
     user_run_dir = any(o.lstrip("+").startswith(("hydra.run.dir=", "hydra.output_subdir=", "hydra/job_logging="))
                        for o in args.overrides)
     if args.multirun or user_run_dir or len(outputs) != 1 or outputs[0] is None:

@@ -88,6 +88,7 @@ def compose(overrides: list[str] | None = None, config_name: str = "config") -> 
     bad = [o for o in overrides if not isinstance(o, str)]
     if bad:
         raise TypeError(f"compose: every override is a string key=value, e.g. 'station.mass_t=50' (got {bad[0]!r})")
+    check_added_keys(overrides)
     cfg = _with_values(overrides, config_name)
     if cfg is None:  # anything but group choices and plain key=value overrides: Hydra composes all of it
         try:
@@ -101,10 +102,70 @@ def compose(overrides: list[str] | None = None, config_name: str = "config") -> 
     return cfg
 
 
+@functools.lru_cache(maxsize=1)
+def _schema() -> DictConfig:
+    return OmegaConf.structured(schema.Config)
+
+
+def _unknown_key(key: str) -> str | None:
+    """None if ``key`` (dotted) is a key of the schema or lies inside one of its free-form dicts
+    (``sweep.members``); else the one-line error naming it and what its section has."""
+    node, path = _schema(), []
+    for part in key.split("."):
+        if OmegaConf.get_type(node) is dict:  # a Dict[str, ...] of the schema: any key
+            return None
+        if not isinstance(node, DictConfig) or part not in node:
+            where = ".".join(path) or "the config"
+            keys = [str(k) for k in node.keys()] if isinstance(node, DictConfig) else []
+            listed = ", ".join(keys[:12]) + (", ..." if len(keys) > 12 else "")
+            return (f"{key}: no such key" + (f"; {where} has {listed}" if keys else f"; {where} is a value")
+                    + " (+ and ++ cannot add keys: sepipe reads only the schema's)")
+        node, path = node[part], [*path, part]
+    return None
+
+
+def check_added_keys(overrides: list[str]) -> None:
+    """``+key=value`` / ``++key=value`` of a key the schema does not have: :class:`ConfigError` naming it.
+
+    Hydra adds such keys even to a structured config, and nothing would read them: a typo (``+staton.mass_t``)
+    would pass silently. ``hydra.*`` keys and config groups (``+case=...``) are Hydra's to judge.
+    """
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    added = [o for o in overrides if o.lstrip().startswith("+")]
+    if not added:
+        return
+    try:
+        parsed = OverridesParser.create().parse_overrides(added)
+    except HydraException:  # a syntax error: Hydra's own message, from the composition
+        return
+    groups = {p.name for p in conf_dir().iterdir() if p.is_dir()}
+    for ov in parsed:
+        key = ov.key_or_group
+        if key.split(".", 1)[0] in groups | {"hydra"} or ov.package is not None:
+            continue
+        why = _unknown_key(key)
+        if why:
+            raise ConfigError(why)
+
+
 def _hydra(config_name: str, overrides: tuple[str, ...]) -> DictConfig:
-    """Hydra's composition of ``conf/<config_name>.yaml`` with ``overrides`` (not validated)."""
-    with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
-        return _hydra_compose(config_name=config_name, overrides=list(overrides))
+    """Hydra's composition of ``conf/<config_name>.yaml`` with ``overrides`` (not validated).
+
+    Also inside a running Hydra app (``sepipe-run``'s task composes the case as shipped to name a bad key,
+    :mod:`sepipe.pipeline.diagnosis`): the app's Hydra state is set aside and put back."""
+    from hydra.core.global_hydra import GlobalHydra
+    from hydra.initialize import get_gh_backup, restore_gh_from_backup
+
+    app = get_gh_backup() if GlobalHydra.instance().is_initialized() else None
+    if app is not None:
+        GlobalHydra.instance().clear()
+    try:
+        with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
+            return _hydra_compose(config_name=config_name, overrides=list(overrides))
+    finally:
+        if app is not None:
+            restore_gh_from_backup(app)
 
 
 @functools.lru_cache(maxsize=64)

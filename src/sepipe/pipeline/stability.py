@@ -14,6 +14,11 @@ def checked_modes(cfg: DictConfig, model, q_eq, n_modes: int | None) -> Modes:
     except RuntimeError as exc:
         if "unstable" not in str(exc):
             raise
+        from .diagnosis import explain
+
+        named = explain(cfg, exc)  # the key changed from the case that makes it so
+        if named is not None:
+            raise named from exc
         raise ValueError(f"ribbon.length_km: the equilibrium of a {cfg.ribbon.length_km:g} km ribbon with a "
                          f"{cfg.station.mass_t:g} t station (station.mass_t) and counterweight.scale = "
                          f"{cfg.counterweight.scale:g} is unstable ({exc}); lengthen the ribbon or lighten the "

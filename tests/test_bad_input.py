@@ -1,0 +1,90 @@
+"""Issue 25, items 3-5: keys added with + / ++, inputs that break the solver, unwritable Hydra folders and the
+key an unstable equilibrium names: each is one line naming the key, exit 2, no file."""
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import sepipe
+from sepipe.pipeline import diagnosis
+from sepipe.pipeline.compose import ConfigError, compose
+
+BIN = Path(sys.executable).parent
+SHORT = ["sim.duration_h=1", "sim.output_step_min=10"]
+
+
+def run(args, cwd):
+    exe = shutil.which("sepipe-run", path=str(BIN)) or "sepipe-run"
+    return subprocess.run([exe, *args], cwd=cwd, capture_output=True, text=True, timeout=300)
+
+
+@pytest.mark.parametrize("override, key", [
+    ("+foo=1", "foo"), ("++newkey.sub=3", "newkey.sub"), ("+station.colour=red", "station.colour"),
+    ("++station.mass_t.x=1", "station.mass_t.x"), ("+foo=1,2", "foo"),
+])
+def test_plus_cannot_add_a_key_the_schema_lacks(override, key):
+    with pytest.raises(ConfigError) as err:
+        compose([override])
+    assert str(err.value).startswith(f"{key}: no such key") and "\n" not in str(err.value)
+
+
+def test_plus_still_sets_existing_keys_and_adds_sweep_members():
+    assert compose(["++station.mass_t=50"]).station.mass_t == 50.0
+    cfg = compose(["+sweep.members.heavy=['station.mass_t=500']"])  # a free-form dict of the schema
+    assert list(cfg.sweep.members.heavy) == ["station.mass_t=500"]
+
+
+def test_the_key_that_makes_the_equilibrium_unstable_is_named_with_its_limit():
+    with pytest.raises(ValueError) as err:
+        sepipe.simulate(compose(["climber.mass_kg=1e9", *SHORT]))
+    text = str(err.value)
+    assert text.startswith("climber.mass_kg: ") and "ribbon.length_km" not in text and "at most about" in text
+    limit = float(text.split("at most about ")[1].split()[0])
+    # the limit is where it is: stable just below, unstable just above (within the search's resolution)
+    assert diagnosis.statics_fail(compose([f"climber.mass_kg={0.9 * limit}"])) is None
+    assert diagnosis.statics_fail(compose([f"climber.mass_kg={1.1 * limit}"])) is not None
+
+
+def test_newton_failure_names_the_constant_and_its_range():
+    with pytest.raises(ValueError, match=r"^constants\.char_height_km: .*at least about"):
+        sepipe.modes(compose(["constants.char_height_km=1"]))
+
+
+def test_a_failure_of_the_case_as_shipped_is_not_blamed_on_the_input():
+    assert diagnosis.explain(compose(["case=station_mass"]), RuntimeError("solver")) is None
+
+
+def _read_only_folder(tmp_path) -> str:
+    if os.geteuid() == 0:  # root writes in a folder of mode 555: /sys refuses even root's mkdir
+        return "/sys"
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o555)
+    return str(ro)
+
+
+@pytest.mark.parametrize("bad, key", [
+    (["+foo=1"], "foo"),
+    (["++newkey.sub=3"], "newkey.sub"),
+    (["constants.char_height_km=1"], "constants.char_height_km"),
+    (["constants.geo_radius_km=10000"], "constants.geo_radius_km"),
+    (["climber.mass_kg=1e9"], "climber.mass_kg"),
+    (["hydra.run.dir=RO/sub"], "hydra.run.dir"),
+    (["-m", "hydra.sweep.dir=RO/sub", "station.mass_t=50,60"], "hydra.sweep.dir"),
+])
+def test_sepipe_run_refuses_in_one_line_with_exit_2_and_no_file(tmp_path, bad, key):
+    work = tmp_path / "work"
+    work.mkdir()
+    ro = _read_only_folder(tmp_path)
+    bad = [b.replace("RO", ro) for b in bad]
+    out = [] if "-m" in bad else [f"output={work / 'x.nc'}"]
+    res = run([*bad, *SHORT, *out], work)
+    lines = [ln for ln in res.stderr.splitlines() if ln.strip()]
+    assert res.returncode == 2, res.stderr
+    assert len(lines) == 1 and lines[0].startswith(f"sepipe-run: error: {key}: "), res.stderr
+    assert not list(work.rglob("*")) and not Path(ro, "sub").exists()
