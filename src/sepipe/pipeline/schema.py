@@ -141,6 +141,7 @@ class ModelConfig:
 class SimConfig:
     duration_h: float = 24.0
     output_step_min: float = 2.0
+    max_output_mb: float = 1000.0  # refuse a run whose output is estimated larger (sepipe.pipeline.size)
     initial: Initial = Initial.rest
     initial_station_offset_km: float = 0.0
     initial_shape: Shape = Shape.static_load

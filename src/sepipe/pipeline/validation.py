@@ -7,6 +7,7 @@ from omegaconf import DictConfig
 from ..physics.integrate import BACKENDS, CYRK_NEEDS
 from ..physics.params import KM, check_range
 from ..physics.transit import Transit
+from . import size
 from .parameters import geometry_checks, to_params, unstretched_length_km
 from .schema import SOLVERS, Actuator, Dynamics, Method, Motion, Place
 
@@ -58,6 +59,8 @@ def validate(cfg: DictConfig) -> None:
     if abs(steps - round(steps)) > 1e-9 * max(steps, 1.0):
         raise ValueError(f"sim.output_step_min: must divide sim.duration_h * 60 = {s.duration_h * 60:g} min "
                          f"(got {s.output_step_min:g})")
+    _check("sim.max_output_mb", s.max_output_mb, 0.0, lo_open=True)
+    size.check(cfg)  # before the model is built: a tiny step would fill the memory first
     if s.solver not in SOLVERS:
         raise ValueError(f"sim.solver: must be one of {', '.join(SOLVERS)} (got {s.solver!r})")
     _check("sim.stress_margin", s.stress_margin, 0.0, 10.0)
