@@ -59,6 +59,54 @@ def test_a_failure_of_the_case_as_shipped_is_not_blamed_on_the_input():
     assert diagnosis.explain(compose(["case=station_mass"]), RuntimeError("solver")) is None
 
 
+@pytest.mark.parametrize("overrides, key", [
+    (["model.method=fem", "model.upper_basis=printed_index"], "model.upper_basis"),
+    (["model.method=fem", "model.basis=legendre"], "model.basis"),
+    (["model.method=fem", "model.n_modes=10"], "model.n_modes"),
+    (["model.n_elements=50"], "model.n_elements"),
+    (["climber.speed_km_h=300"], "climber.speed_km_h"),
+    (["climber.motion=transit", "climber.mass_kg=1000", "climber.allow_unfinished=true", "climber.position_km=5000"],
+     "climber.position_km"),
+    (["control.gain=2"], "control.gain"),
+    (["sim.initial_shape=first_mode"], "sim.initial_shape"),
+])
+def test_a_key_the_model_does_not_read_is_refused_when_asked_for_and_recorded_otherwise(overrides, key):
+    with pytest.raises(ConfigError, match=rf"^{key}: no effect with "):
+        compose(overrides, strict=True)
+    cfg = compose(overrides)  # the library (the DAG, the analyses): recorded in the stored config
+    assert [note.split("=")[0] for note in cfg.ignored] == [key]
+
+
+def test_the_keys_the_model_reads_are_not_flagged():
+    assert compose(["model.method=fem", "model.n_elements=50"], strict=True).ignored == []
+    assert compose(["sim.initial_station_offset_km=40", "sim.initial_shape=first_mode"], strict=True).ignored == []
+    assert compose(["case=transit_speed", "constants=thesis", "climber.speed_km_h=300"], strict=True).ignored == []
+
+
+@pytest.mark.parametrize("preset", ["thesis", "consistent", "earth", "thesis_printed"])
+def test_shipped_cases_set_only_keys_their_model_reads(preset):
+    # the one exception: thesis_printed's printed upper basis applies to every assumed-modes case, not to FEM
+    for case in sorted(p.stem for p in (Path(__file__).parents[1] / "conf" / "case").glob("*.yaml")):
+        cfg = compose([f"constants={preset}", f"case={case}"])
+        expected = (["model.upper_basis=printed_index: no effect with model.method=fem (assumed modes only)"]
+                    if preset == "thesis_printed" and cfg.model.method.value == "fem" else [])
+        assert list(cfg.ignored) == expected, case
+
+
+def test_a_preset_key_without_effect_is_a_warning_and_is_recorded_in_the_run(tmp_path):
+    import xarray as xr
+
+    out = tmp_path / "x.nc"
+    res = run(["constants=thesis_printed", "model.method=fem", "model.n_elements=20", *SHORT, f"output={out}"],
+              tmp_path)
+    assert res.returncode == 0, res.stderr
+    assert res.stderr.splitlines() == ["sepipe-run: warning: model.upper_basis=printed_index: no effect with "
+                                       "model.method=fem (assumed modes only) (recorded in the run's config under "
+                                       "'ignored')"]
+    stored = xr.load_dataset(out, engine="netcdf4").attrs["config_yaml"]
+    assert "ignored:\n- 'model.upper_basis=printed_index: no effect" in stored.replace('"', "'")
+
+
 def _read_only_folder(tmp_path) -> str:
     if os.geteuid() == 0:  # root writes in a folder of mode 555: /sys refuses even root's mkdir
         return "/sys"
@@ -74,6 +122,8 @@ def _read_only_folder(tmp_path) -> str:
     (["constants.char_height_km=1"], "constants.char_height_km"),
     (["constants.geo_radius_km=10000"], "constants.geo_radius_km"),
     (["climber.mass_kg=1e9"], "climber.mass_kg"),
+    (["model.method=fem", "model.upper_basis=printed_index"], "model.upper_basis"),
+    (["climber.speed_km_h=300"], "climber.speed_km_h"),
     (["hydra.run.dir=RO/sub"], "hydra.run.dir"),
     (["-m", "hydra.sweep.dir=RO/sub", "station.mass_t=50,60"], "hydra.sweep.dir"),
 ])

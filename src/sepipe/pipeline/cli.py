@@ -109,13 +109,17 @@ def prevalidate(argv: list[str], probe: bool = True) -> list[str]:
 
     args = get_args_parser().parse_args(argv)
     combos = expand(list(args.overrides))
-    outputs = []
+    outputs, warned = [], []
     for combo in combos:
-        cfg = compose(combo, config_name=args.config_name or "config")
+        cfg = compose(combo, config_name=args.config_name or "config", strict=True)
         if len(combos) > 1 and cfg.output is not None:
             raise ValueError("output: must be null in a sweep (each job writes run.nc in its own directory)")
         check_output(cfg.output, probe=probe)
         outputs.append(cfg.output)
+        for note in cfg.ignored:  # from a preset or a case file (compose refuses those the overrides name)
+            if note not in warned:
+                warned.append(note)
+                _say(f"sepipe-run: warning: {note} (recorded in the run's config under 'ignored')")
     check_run_dirs(args.overrides, multirun=args.multirun, probe=probe)
     user_run_dir = any(o.lstrip("+").startswith(("hydra.run.dir=", "hydra.output_subdir=", "hydra/job_logging="))
                        for o in args.overrides)

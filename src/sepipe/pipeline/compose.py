@@ -14,7 +14,7 @@ from hydra.errors import ConfigCompositionException, HydraException, MissingConf
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import ConfigAttributeError, ConfigKeyError, OmegaConfBaseException
 
-from . import schema  # noqa: F401  (registers the schema in Hydra's ConfigStore)
+from . import inert, schema  # noqa: F401  (schema: registers the schema in Hydra's ConfigStore)
 from .validation import validate
 
 
@@ -74,13 +74,16 @@ def explain(exc: BaseException) -> str:
     return _first_line(exc) or type(exc).__name__
 
 
-def compose(overrides: list[str] | None = None, config_name: str = "config") -> DictConfig:
+def compose(overrides: list[str] | None = None, config_name: str = "config", strict: bool = False) -> DictConfig:
     """Compose ``conf/config.yaml`` with Hydra overrides, e.g. ``["constants=thesis", "station.mass_t=50"]``.
 
     :func:`~sepipe.pipeline.validation.validate` writes the derived settings (``climber.start_at`` / ``end_at``,
     ``sim.after_arrival_h``) into the config first. Raises ValueError (naming the key) on out-of-range values,
     :class:`ConfigError` (a ValueError, one line naming the key) on unknown keys, types and options, and
-    TypeError if ``overrides`` is not a list of strings.
+    TypeError if ``overrides`` is not a list of strings. ``strict`` (``sepipe-run``): an override of a key the chosen
+    model does not read is a :class:`ConfigError` (:mod:`sepipe.pipeline.inert`); by default it is only recorded
+    in the config's ``ignored`` list, as one from a preset or case file is (the DAG's and the analyses' overrides
+    apply to every case they compose).
     """
     if isinstance(overrides, (str, bytes)):
         raise TypeError(f"compose: pass a list of overrides, e.g. compose([{overrides!r}]), not a string")
@@ -99,6 +102,9 @@ def compose(overrides: list[str] | None = None, config_name: str = "config") -> 
         validate(cfg)
     except OmegaConfBaseException as exc:  # e.g. a section deleted with ~station
         raise ConfigError(explain(exc)) from exc
+    asked = inert.explicit(overrides, inert.inert(cfg)) if strict else None
+    if asked is not None:  # asked for by name and never read: refused (a preset's or case's is only recorded)
+        raise ConfigError(f"{asked[0]}: {asked[1]}; remove it or change the model")
     return cfg
 
 

@@ -193,6 +193,9 @@ class Config:
     sim: SimConfig = field(default_factory=SimConfig)
     control: ControlConfig = field(default_factory=ControlConfig)
     sweep: SweepConfig = field(default_factory=SweepConfig)
+    # written by validate(): the keys set away from their default that this model does not read
+    # (sepipe.pipeline.inert), so a stored config says what was not applied
+    ignored: List[str] = field(default_factory=list)
 
 
 SOLVERS = ("RK45", "DOP853", "Radau", "BDF", "LSODA", "RK23")

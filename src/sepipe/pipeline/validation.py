@@ -7,7 +7,7 @@ from omegaconf import DictConfig
 from ..physics.integrate import BACKENDS, CYRK_NEEDS
 from ..physics.params import KM, check_range
 from ..physics.transit import Transit
-from . import size
+from . import inert, size
 from .parameters import geometry_checks, to_params, unstretched_length_km
 from .schema import SOLVERS, Actuator, Dynamics, Method, Motion, Place
 
@@ -68,6 +68,7 @@ def validate(cfg: DictConfig) -> None:
         validate_transit(cfg)
     validate_control(cfg)
     validate_dynamics(cfg)
+    inert.record(cfg)
 
 
 def validate_dynamics(cfg: DictConfig) -> None:
