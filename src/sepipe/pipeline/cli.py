@@ -278,6 +278,11 @@ def run() -> None:
 
     argv = sys.argv[1:]
     args = get_args_parser().parse_args(argv)  # exits itself on --version or an unknown flag
+    if args.help:  # ours: groups, main keys with units and ranges, examples (Hydra's: --hydra-help)
+        from .helptext import text
+
+        print(text())
+        return
     if any(getattr(args, flag) for flag in INFO_FLAGS):
         _hydra_app()()
         return
