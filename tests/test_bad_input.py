@@ -138,3 +138,12 @@ def test_sepipe_run_refuses_in_one_line_with_exit_2_and_no_file(tmp_path, bad, k
     assert res.returncode == 2, res.stderr
     assert len(lines) == 1 and lines[0].startswith(f"sepipe-run: error: {key}: "), res.stderr
     assert not list(work.rglob("*")) and not Path(ro, "sub").exists()
+
+
+@pytest.mark.parametrize("overrides, key, shown", [
+    (["model.dynamics=planar", "control.actuator=anchor"], "control.actuator", "got anchor"),
+])
+def test_an_enum_is_shown_by_its_value_not_its_python_name(overrides, key, shown):
+    with pytest.raises(ValueError) as err:
+        compose(overrides)
+    assert str(err.value).startswith(f"{key}: ") and shown in str(err.value) and "Actuator." not in str(err.value)

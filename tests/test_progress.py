@@ -185,3 +185,33 @@ def test_sepipe_run_refuses_a_bad_setting_in_one_line_without_a_file(tmp_path):
     assert res.stderr.strip().splitlines() == [
         "sepipe-run: error: SEPIPE_PROGRESS: must be on, off or auto (or 1, 0, true, false); got 'maybe'"]
     assert not (tmp_path / "x.nc").exists()
+
+
+def test_the_time_left_follows_the_recent_rate_so_a_slowing_run_does_not_repeat_its_estimate():
+    # issue 25, item 9: the rate since the start kept "about 64 s left" on successive lines of a run that slowed
+    rep = progress.Report("slow", duration_h=100.0, enabled=False)
+    with rep:
+        t0 = time.monotonic()
+        clock.CLOCK[0] = 3600.0
+        rep.line(t0)  # first motion
+        lefts = []
+        for k, simulated_h in enumerate([11, 12, 13, 14, 15, 16], start=1):  # 1 h/s for 10 s, then 0.1 h/s
+            clock.CLOCK[0] = simulated_h * 3600.0
+            lefts.append(rep.line(t0 + 10.0 * k).rsplit("about ", 1)[1])
+    assert lefts[0] == "89 s left"  # 89 h at 1 h/s
+    assert lefts[-1] == "14 min left"  # 84 h at the last 30 s' 0.1 h/s (since the start, 0.25 h/s: 6 min)
+
+
+def test_auto_on_a_log_or_pipe_is_one_line_after_a_while_and_one_at_the_end():
+    # issue 25, item 9: a long run whose stderr is not a terminal printed nothing at all
+    quiet = progress.from_environment("x", 24.0, environ={}, stream=io.StringIO())
+    assert quiet.enabled and quiet.once and quiet.first_s == progress.QUIET_FIRST_S
+    assert not progress.from_environment("x", 24.0, environ={progress.ENV: "off"}, stream=io.StringIO()).enabled
+    out = io.StringIO()
+    with progress.Report("q", duration_h=1.0, stream=out, first_s=0.01, every_s=0.01, once=True) as rep:
+        deadline = time.monotonic() + 30.0
+        while rep.lines < 1 and time.monotonic() < deadline:
+            time.sleep(0.01)
+        time.sleep(0.1)  # ten intervals: a report that is not `once` would print again in them
+    lines = out.getvalue().splitlines()
+    assert len(lines) == 2 and "h simulated" in lines[0] and lines[1].startswith("sepipe-run [q]: done in ")

@@ -98,7 +98,7 @@ def initial_state(cfg: DictConfig, pm: PlanarModel, q_eq_x):
     s = cfg.sim
     if s.initial_station_offset_km != 0.0 and Shape(s.initial_shape) is not Shape.static_load:
         raise ValueError("sim.initial_shape: a planar run offsets the station in the static_load shape "
-                         f"(got {s.initial_shape})")
+                         f"(got {Shape(s.initial_shape).value})")
     qx0, _ = longitudinal_start(cfg, pm.base, q_eq_x, None)
     q0 = pm.embed(qx0)
     K = planar_modes.stiffness_blocks(pm.base, q_eq_x)

@@ -9,8 +9,9 @@ the thread is served while the solver works.
 
 Whether a run reports is :func:`wanted`: the environment variable ``SEPIPE_PROGRESS`` (``on``/``1``/``true``,
 ``off``/``0``/``false``, or ``auto``, the default: on when stderr is a terminal). The DAG's jobs write stderr to
-their log files (``workflow/scripts/simulate_case.py`` passes its log as the stream), so they are silent unless
-``SEPIPE_PROGRESS=on`` is set for the ``snakemake`` command.
+their log files (``workflow/scripts/simulate_case.py`` passes its log as the stream), so they write every line
+only with ``SEPIPE_PROGRESS=on`` set for the ``snakemake`` command. In ``auto`` on a stream that is not a
+terminal a run is quiet, not silent: one line after :data:`QUIET_FIRST_S` seconds and one at the end.
 ``SEPIPE_PROGRESS_EVERY_S`` sets the seconds between lines (:func:`every`; default :data:`EVERY_S`).
 """
 from __future__ import annotations
@@ -25,14 +26,23 @@ from ..physics.clock import CLOCK
 
 FIRST_S = 3.0  # no line before this many seconds of wall time
 EVERY_S = 10.0  # then one line this often
+QUIET_FIRST_S = 30.0  # stderr not a terminal (auto): one line after this long, and one at the end
+RECENT_S = 30.0  # the rate behind "about ... left": over about this much recent wall time
 ENV, ENV_EVERY = "SEPIPE_PROGRESS", "SEPIPE_PROGRESS_EVERY_S"
 _ON, _OFF = ("on", "1", "true", "yes"), ("off", "0", "false", "no")
 
 
 def from_environment(label: str, duration_h: float, environ=None, stream: TextIO | None = None) -> "Report":
     """The :class:`Report` of one run on ``stream`` (default stderr) as the environment asks (:func:`wanted`
-    of that stream, :func:`every`)."""
-    return Report(label, duration_h, enabled=wanted(environ, stream), stream=stream, every_s=every(environ))
+    of that stream, :func:`every`). ``auto`` on a stream that is not a terminal (a log, a pipe) is quiet rather
+    than silent: a run that lasts :data:`QUIET_FIRST_S` seconds prints one line then and one at its end."""
+    every_s = every(environ)  # a bad value is an error even when nothing is printed
+    if wanted(environ, stream):
+        return Report(label, duration_h, stream=stream, every_s=every_s)
+    value = (os.environ if environ is None else environ).get(ENV, "auto").strip().lower()
+    if value in ("auto", ""):
+        return Report(label, duration_h, stream=stream, first_s=QUIET_FIRST_S, once=True)
+    return Report(label, duration_h, enabled=False, stream=stream)
 
 
 def wanted(environ=None, stream: TextIO | None = None) -> bool:
@@ -83,7 +93,7 @@ class Report:
     integration (the write), shown once the clock has reached the end."""
 
     def __init__(self, label: str, duration_h: float, enabled: bool = True, stream: TextIO | None = None,
-                 first_s: float | None = None, every_s: float = EVERY_S):
+                 first_s: float | None = None, every_s: float = EVERY_S, once: bool = False):
         self.label, self.duration_s = label, float(duration_h) * 3600.0
         self.enabled, self.stream = enabled, stream
         self.first_s = min(FIRST_S, every_s) if first_s is None else first_s
@@ -92,6 +102,8 @@ class Report:
         self._thread: threading.Thread | None = None
         self._stage = "computing the diagnostics"
         self._moved: tuple[float, float] | None = None  # (wall time, clock) when the clock first moved
+        self._seen: list[tuple[float, float]] = []  # (wall time, clock) of the recent lines, for the rate
+        self.once = once  # one line at first_s, then only the closing one
         self.lines = 0
 
     def __enter__(self) -> "Report":
@@ -123,7 +135,12 @@ class Report:
             if t <= 0:
                 return f"{head}, setting up"
             self._moved = (now, t)
-        wall, t0 = now - self._moved[0], t - self._moved[1]
+        # the rate over the recent lines (RECENT_S), not since the start: a run that slows down (a stiffer
+        # stretch, a machine that got busy) must not repeat the same "about ... left" line after line
+        self._seen = [(w, c) for w, c in self._seen if now - w <= RECENT_S] or self._seen[-1:]
+        w0, c0 = self._seen[0] if self._seen and self._seen[0][1] < t else self._moved
+        self._seen.append((now, t))
+        wall, t0 = now - w0, t - c0
         if wall <= 0 or t0 <= 0:
             return f"{head}, integrating"
         rate = t0 / wall  # simulated s per wall s
@@ -143,5 +160,8 @@ class Report:
             return
         while True:
             self._say(self.line())
+            if self.once:
+                self._stop.wait()
+                return
             if self._stop.wait(self.every_s):
                 return

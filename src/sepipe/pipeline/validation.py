@@ -87,7 +87,7 @@ def validate_dynamics(cfg: DictConfig) -> None:
         return
     if Actuator(cfg.control.actuator) is not Actuator.none:
         raise ValueError("control.actuator: the planar model has no actuator yet (control.actuator must be "
-                         f"none with model.dynamics=planar; got {cfg.control.actuator})")
+                         f"none with model.dynamics=planar; got {Actuator(cfg.control.actuator).value})")
     if s.solver != "DOP853":
         raise ValueError(f"sim.solver: a planar run integrates with DOP853 (got {s.solver})")
     if Motion(cfg.climber.motion) is Motion.transit and Method(m.method) is not Method.assumed_modes:
