@@ -12,4 +12,5 @@ hydra:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}-${sepipe_pid:}
   sweep:
     dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}-${sepipe_pid:}
-    subdir: ${hydra.job.num}
+    # a job's folder says which run it holds: 0-station.mass_t=50, 1-station.mass_t=100 (schema.sweep_subdir)
+    subdir: ${sepipe_subdir:${hydra.job.num},${hydra.job.override_dirname}}

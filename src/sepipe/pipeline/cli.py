@@ -96,6 +96,15 @@ def expand(overrides: list[str]) -> list[list[str]]:
     return [list(c) for c in itertools.product(*choices)]
 
 
+def fixed_keys(overrides: list[str]) -> list[str]:
+    """The keys of ``overrides`` that are not swept (the same in every job of a ``-m`` sweep)."""
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    parsed = OverridesParser.create().parse_overrides(
+        [o for o in overrides if not o.lstrip("+~").startswith("hydra")])
+    return sorted({ov.key_or_group for ov in parsed if not ov.is_sweep_override()})
+
+
 def prevalidate(argv: list[str], probe: bool = True) -> list[str]:
     """Compose and validate every run, and check ``output``, before any computation; raises on the first bad one.
 
@@ -123,7 +132,9 @@ def prevalidate(argv: list[str], probe: bool = True) -> list[str]:
     check_run_dirs(args.overrides, multirun=args.multirun, probe=probe)
     user_run_dir = any(o.lstrip("+").startswith(("hydra.run.dir=", "hydra.output_subdir=", "hydra/job_logging="))
                        for o in args.overrides)
-    if args.multirun or user_run_dir or len(outputs) != 1 or outputs[0] is None:
+    if args.multirun:  # name each job's folder by the keys the sweep varies only (conf/config.yaml)
+        return [f"hydra.job.config.override_dirname.exclude_keys=[{','.join(fixed_keys(args.overrides))}]"]
+    if user_run_dir or len(outputs) != 1 or outputs[0] is None:
         return []
     return ["hydra.run.dir=.", "hydra.output_subdir=null", "hydra/job_logging=stdout"]
 

@@ -202,7 +202,7 @@ SOLVERS = ("RK45", "DOP853", "Radau", "BDF", "LSODA", "RK23")
 
 
 def register() -> None:
-    """Register the schema as ``base_config`` and the ``sepipe_pid`` resolver (idempotent).
+    """Register the schema as ``base_config`` and the ``sepipe_pid`` and ``sepipe_subdir`` resolvers (idempotent).
 
     ``sepipe_pid`` makes Hydra's default run/sweep folders unique per process, so two runs started in the
     same second never share a folder.
@@ -210,6 +210,16 @@ def register() -> None:
     ConfigStore.instance().store(name="base_config", node=Config)
     if not OmegaConf.has_resolver("sepipe_pid"):
         OmegaConf.register_new_resolver("sepipe_pid", lambda: str(os.getpid()))
+    if not OmegaConf.has_resolver("sepipe_subdir"):
+        OmegaConf.register_new_resolver("sepipe_subdir", sweep_subdir)
+
+
+def sweep_subdir(num, overrides="") -> str:
+    """A multirun job's folder: its number and the overrides that differ between jobs (``sepipe-run`` leaves the
+    others out of Hydra's ``override_dirname``), e.g. ``1-station.mass_t=100``; no ``/``, at most 120 characters."""
+    text = str(overrides or "").replace("/", "_").replace(os.sep, "_")
+    name = f"{num}-{text}" if text else str(num)
+    return name if len(name) <= 120 else name[:120]
 
 
 register()
