@@ -127,7 +127,7 @@ def report_figure(path, fig):
     """The PNG of thesis figure ``fig`` ("4_01") as a report item: category its preset, subcategory its case."""
     spec = _thesis_figure(fig)
     return report(path, caption="../workflow/report/thesis_figure.rst", category="{preset}",
-                  subcategory=spec.case or "design (no run)",
+                  subcategory=spec.case or "design",  # drawn from the preset alone: beside the design table
                   labels={"figure": f"Fig. 4.{spec.number}", "shows": spec.caption, "thesis": spec.numbers})
 
 

@@ -22,9 +22,10 @@ CFG = yaml.safe_load((REPO / "workflow" / "pipeline.yaml").read_text())
 PRESETS = CFG["presets"]
 FIGURES = [f"4_{k:02d}" for k in range(1, 15)]
 TABLES = ["table_4_1", "table_4_2", "table_4_3", "table_4_4", "design", "convergence"]
-# the case whose run each thesis figure draws (sepipe.rendering.figure_catalog); Fig. 4.13 is drawn from no run
+# the case whose run each thesis figure draws (sepipe.rendering.figure_catalog); Fig. 4.13 is drawn from no run:
+# it is under "design" with the design table (issue 25, item 9: not a second "design (no run)")
 FIGURE_CASE = {"4_01": "station_mass", "4_03": "station_mass", "4_05": "baseline", "4_06": "counterweight_mass",
-               "4_10": "climber_mass", "4_13": "design (no run)", "4_14": "station_offset"}
+               "4_10": "climber_mass", "4_13": "design", "4_14": "station_offset"}
 PNG_1PX = base64.b64decode("iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAQAAAC1HAwCAAAAC0lEQVR42mNkYAAAAAYAAjCB0C8AAAAASUVORK5CYII=")
 
 
@@ -68,6 +69,7 @@ def test_categories_are_the_presets_and_the_report_studies_design(report):
     for preset in PRESETS:
         assert {"station_mass", "counterweight_mass", "climber_mass", "station_offset", "baseline", "convergence",
                 "design"} <= set(categories[preset]), (preset, sorted(categories[preset]))
+        assert not [c for c in categories[preset] if c.startswith("design") and c != "design"], preset
 
 
 def test_every_thesis_figure_is_an_item_under_its_preset_and_case(report):
