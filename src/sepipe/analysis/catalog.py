@@ -10,15 +10,20 @@ import logging
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import xarray as xr
 import yaml
 
 from ..pipeline.files import atomic_output
 from ..pipeline.provenance import provenance
-from .metrics import run_metrics
+from .control_metrics import COLUMNS as CONTROL_COLUMNS
+from .control_metrics import SETTINGS as CONTROL_SETTINGS
 from .control_metrics import control_metrics
+from .metrics import run_metrics
+from .planar_metrics import COLUMNS as PLANAR_COLUMNS
 from .planar_metrics import planar_metrics
+from .transit_metrics import COLUMNS as TRANSIT_COLUMNS
 from .transit_metrics import transit_metrics
 
 PARAMETERS = {  # column -> dotted config key
@@ -51,6 +56,49 @@ PARAMETERS = {  # column -> dotted config key
 }
 
 
+# Columns by the kind of run they describe (issue 25, item 9): a catalog is ordered identity, every run's
+# columns, then the transit, control and planar ones, then provenance; each variable of catalog.nc carries its
+# `kind`. A column of another kind is empty (NaN) for a run.
+IDENTITY = ("case", "kind", "preset")
+PROVENANCE = ("n_coordinates", "energy_drift_relative", "rhs_evaluations", "integrator", "config_hash", "path")
+TRANSIT_PARAMETERS = ("climber_motion", "climber_start_km", "climber_end_km", "climber_speed_km_h",
+                      "climber_depart_h", "climber_count", "climber_spacing_h")
+KIND_COLUMNS = {
+    "transit": (*TRANSIT_PARAMETERS, *TRANSIT_COLUMNS, "stress_exceeded", "ribbon_slack"),
+    "control": (*CONTROL_COLUMNS, *CONTROL_SETTINGS),
+    "planar": PLANAR_COLUMNS,
+}
+# yes/no columns, written to catalog.nc as CF flags (byte 0 / 1, flag_values, flag_meanings; _FillValue -1 where
+# the run is of a kind that does not check it)
+FLAGS = ("climber_radial_inertia", "stress_exceeded", "ribbon_slack", "stroke_exceeded", "rate_exceeded",
+         "control_gain_optimal")
+
+
+def column_kind(name: str) -> str:
+    """``all``, ``transit``, ``control``, ``planar`` or ``provenance``: which runs the column describes."""
+    if name in PROVENANCE:
+        return "provenance"
+    return next((kind for kind, cols in KIND_COLUMNS.items() if name in cols), "all")
+
+
+def run_kind(cfg: dict) -> str:
+    """The kind of a run from its config: planar, control, transit or longitudinal (the thesis' model)."""
+    if str(_get(cfg, "model.dynamics")) == "planar":
+        return "planar"
+    if str(_get(cfg, "control.actuator") or "none") != "none":
+        return "control"
+    return "transit" if str(_get(cfg, "climber.motion")) == "transit" else "longitudinal"
+
+
+def ordered(df: pd.DataFrame) -> pd.DataFrame:
+    """The columns of ``df`` grouped: identity, every run's, transit, control, planar, provenance (each group in
+    its present order)."""
+    order = ["identity", "all", "transit", "control", "planar", "provenance"]
+    rank = {c: order.index("identity" if c in IDENTITY else column_kind(c)) for c in df.columns}
+    cols = sorted(df.columns, key=lambda c: (rank[c], IDENTITY.index(c) if c in IDENTITY else 0))
+    return df[cols]
+
+
 UNITS = {"_km_h": "km/h", "_m_s": "m/s", "_per_h": "1/h", "_km": "km", "_h": "h", "_t": "t", "_kg": "kg",
          "_m": "m", "_pct": "%", "_kN": "kN", "_kW": "kW", "_GJ": "GJ"}  # first matching suffix wins
 
@@ -70,7 +118,7 @@ def row(path: Path, ds: xr.Dataset | None = None) -> dict:
     """Case, key parameters and extracted metrics of one run file (``ds``: its dataset, if already loaded)."""
     ds = xr.load_dataset(path, engine="netcdf4") if ds is None else ds
     cfg = yaml.load(ds.attrs["config_yaml"], Loader=_YAML_LOADER)
-    out = {"case": ds.attrs["case"]}
+    out = {"case": ds.attrs["case"], "kind": run_kind(cfg)}
     out.update({col: _get(cfg, key) for col, key in PARAMETERS.items()})
     out["counterweight_mass_t"] = ds.attrs["counterweight_mass_t"]
     out.update(run_metrics(ds))
@@ -132,6 +180,7 @@ def find_runs(folder, exclude=()) -> list[Path]:
 def write(df: pd.DataFrame, output, title: str) -> None:
     """Write a catalog as ``output`` (CSV) and the same name with ``.nc``; both replaced only if both wrote."""
     output = Path(output)
+    df = ordered(df)
     ds = xr.Dataset.from_dataframe(df.rename_axis("run"))
     # CF-1.8 (tests/test_cf_compliance.py): units and long_name on every variable, no standard_name (no CF name
     # fits these parameters and metrics), integers written as 32-bit int (CF-1.8 has no int64), the run index a
@@ -143,6 +192,16 @@ def write(df: pd.DataFrame, output, title: str) -> None:
         if unit:
             ds[name].attrs["units"] = unit
         ds[name].attrs["long_name"] = name.replace("_", " ")
+        ds[name].attrs["kind"] = "all" if name in IDENTITY else column_kind(name)
+        if name in FLAGS:
+            yes_no = {True: 1.0, False: 0.0, "True": 1.0, "False": 0.0, "true": 1.0, "false": 0.0}
+            values = pd.to_numeric(df[name].map(lambda v: yes_no.get(v, v) if isinstance(v, (bool, str)) else v),
+                                   errors="coerce")
+            ds[name] = ("run", values.to_numpy(float), ds[name].attrs)
+            ds[name].attrs.update({"flag_values": np.array([0, 1], np.int8), "flag_meanings": "false true"})
+            ds[name].attrs.pop("units", None)
+            ds[name].encoding.update({"dtype": "int8", "_FillValue": np.int8(-1)})
+            continue
         if ds[name].dtype.kind in "iu":  # a count beyond int32 is written as double (exact to 2**53)
             fits = ds[name].size == 0 or abs(ds[name]).max() < 2**31
             ds[name].encoding["dtype"] = "int32" if fits else "float64"
