@@ -44,6 +44,10 @@ for _runs in outdated_run_lists("data/runs"):
           file=sys.stderr)
 # Every sepipe.compose() of the jobs reads this workflow's conf/ (envvars: also passed on to cluster jobs).
 os.environ["SEPIPE_CONF_DIR"] = str(Path(workflow.basedir) / "conf")
+# A job stops when this Snakemake is gone, killed with SIGKILL (sepipe.pipeline.jobguard; on this host only).
+from sepipe.pipeline import jobguard as _jobguard
+
+os.environ[_jobguard.ENV] = _jobguard.stamp()
 
 
 envvars:

@@ -9,7 +9,14 @@ Public interface::
 Subpackages, imports flowing one way (docs/architecture.md): ``rendering`` -> ``forensics`` ->
 ``analysis`` -> ``pipeline`` -> ``physics``.
 """
+import os as _os
+
 from ._version import __version__
+
+if _os.environ.get("SEPIPE_SNAKEMAKE"):  # a DAG job: end with the Snakemake that started it (pipeline.jobguard)
+    from .pipeline import jobguard as _jobguard
+
+    _jobguard.start_from_environment()
 
 __all__ = ["compose", "design", "modes", "simulate", "build_model", "__version__"]
 
