@@ -41,10 +41,11 @@ test-slurm: setup
 # An interrupted reproduction resumes: Ctrl-C leaves jobs Snakemake marks incomplete, which --rerun-incomplete
 # redoes (instead of stopping with IncompleteFilesException); a hard kill also leaves the folder's lock, which
 # workflow/unlock_stale.py removes when no Snakemake runs here (tests/test_reproduce_resume.py).
+# The console shows a short progress view (workflow/reproduce.py); Snakemake's full output is in logs/reproduce.log.
 RESUME := --rerun-incomplete
 reproduce: setup
 	$(PY) workflow/unlock_stale.py $(VENV)/bin/snakemake
-	$(VENV)/bin/snakemake -j$(JOBS) $(RESUME)
+	$(PY) workflow/reproduce.py $(VENV)/bin/snakemake -j$(JOBS) $(RESUME)
 
 bench: setup
 	$(PY) bench/run_bench.py
