@@ -28,6 +28,7 @@ import os
 import re
 import shutil
 import subprocess
+import time
 from pathlib import Path
 
 import pytest
@@ -165,3 +166,109 @@ def test_every_thesis_figure_names_an_existing_sweep_member():
         labels = [member_label(sweep["key"], v) for v in sweep["values"]]
         assert member_label(sweep["key"], spec.value) in labels, (fig_id, labels)
     assert member_label("counterweight.scale", FIGURES["4_06"].value) == "scale-0.909091"
+
+
+# Issue 25, item 2: `make reproduce` brings back whatever was deleted by hand or left by an interrupted
+# `--forcerun`, complete and consistent. Both tests change the module's DAG copy and end with it rebuilt.
+def make_reproduce(work: Path, env=None) -> subprocess.CompletedProcess:
+    """The Makefile's reproduce steps in ``work``: unlock_stale, then workflow/reproduce.py running snakemake
+    with the Makefile's RESUME flags (and the tiny config)."""
+    import sys
+
+    from dag_checks import snakemake_command
+    from test_reproduce_resume import _resume_flags
+
+    unlock = subprocess.run([sys.executable, str(REPO / "workflow" / "unlock_stale.py"),
+                             str(Path(sys.executable).parent / "snakemake")], cwd=work, capture_output=True,
+                            text=True, timeout=120)
+    assert unlock.returncode == 0, unlock.stdout + unlock.stderr
+    cmd, kw = snakemake_command(work, "-j2", *_resume_flags(), env=env)
+    cmd = [sys.executable, str(REPO / "workflow" / "reproduce.py"), *cmd]
+    return subprocess.run(cmd, timeout=1200, **kw)
+
+
+def snapshot(work: Path) -> dict:
+    """What a reproduction must give back: the catalog's rows (by path), every table, the run lists."""
+    import pandas as pd
+
+    catalog = pd.read_csv(work / "data" / "catalog.csv").sort_values("path").reset_index(drop=True)
+    tables = {str(p.relative_to(work)): pd.read_csv(p) for p in sorted((work / "data" / "tables").rglob("*.csv"))}
+    runs = {str(p.relative_to(work)): sorted(pd.read_csv(p)["label"]) for p in (work / "data" / "runs").rglob("runs.csv")}
+    return {"catalog": catalog.drop(columns=["rhs_evaluations"], errors="ignore"), "tables": tables, "runs": runs}
+
+
+def check_complete_and_consistent(work: Path, before: dict) -> None:
+    import pandas as pd
+
+    after = snapshot(work)
+    assert after["runs"] == before["runs"]
+    assert after["tables"].keys() == before["tables"].keys()
+    for name, table in before["tables"].items():
+        pd.testing.assert_frame_equal(after["tables"][name], table, check_exact=False, rtol=1e-9, atol=1e-12)
+    pd.testing.assert_frame_equal(after["catalog"], before["catalog"], check_exact=False, rtol=1e-9, atol=1e-12)
+    for runs_csv in (work / "data" / "runs").rglob("runs.csv"):  # every listed run file is there, whole
+        for row in pd.read_csv(runs_csv).itertuples():
+            assert (work / row.path).stat().st_size == row.bytes, row.path
+    for path in pd.read_csv(work / "data" / "catalog.csv")["path"]:
+        assert (work / path).is_file(), path
+    assert not list((work / "data").rglob(".*.tmp"))
+    incomplete = work / ".snakemake" / "incomplete"
+    assert not (incomplete.is_dir() and any(incomplete.iterdir()))
+    assert "Nothing to be done" in snakemake(work, "-n").stdout
+    check_tables_and_figures(work)
+
+
+@pytest.mark.slow
+def test_make_reproduce_rebuilds_what_was_deleted_by_hand(dag):
+    work = dag[0]
+    before = snapshot(work)
+    shutil.rmtree(work / "data" / "runs" / "thesis" / "baseline")
+    (work / "data" / "metrics" / "consistent" / "station_mass.csv").unlink()
+    (work / "figures" / "thesis" / "fig_4_05.png").unlink()
+    (work / "data" / "runs" / "consistent" / "counterweight_mass" / "scale-0.95.nc").unlink()  # one run of a sweep
+    res = make_reproduce(work)
+    assert res.returncode == 0, res.stdout[-3000:]
+    assert res.stdout.splitlines()[-1].startswith("reproduce: done, ")
+    for path in ("data/runs/thesis/baseline/run.nc", "data/metrics/consistent/station_mass.csv",
+                 "figures/thesis/fig_4_05.png", "data/runs/consistent/counterweight_mass/scale-0.95.nc"):
+        assert (work / path).is_file(), path
+    check_complete_and_consistent(work, before)
+    report = snakemake(work, "--report", "report.html")
+    assert report.returncode == 0 and (work / "report.html").stat().st_size > 10000, report.stdout[-3000:]
+
+
+@pytest.mark.slow
+def test_make_reproduce_completes_an_interrupted_forcerun(dag, tmp_path):
+    import signal
+
+    from dag_checks import snakemake_command
+
+    from sepipe.pipeline import testhooks
+
+    work = dag[0]
+    before = snapshot(work)
+    started = tmp_path / "write-started"  # the job holds in its first run file's write (pipeline.testhooks)
+    cmd, kw = snakemake_command(work, "data/runs/thesis/station_mass/runs.csv", "-j1", "--forcerun", "simulate_case",
+                                env={testhooks.WRITE_STARTED: str(started)})
+    proc = subprocess.Popen(cmd, start_new_session=True, **kw)
+    try:
+        deadline = time.monotonic() + 300
+        while not started.exists() and time.monotonic() < deadline:
+            assert proc.poll() is None, proc.stdout.read()[-3000:]
+            time.sleep(0.05)
+        assert started.exists(), "the forced job never wrote"
+        os.killpg(proc.pid, signal.SIGINT)  # Ctrl-C in the terminal: Snakemake and its job
+        started.unlink()  # let the write go on: it ends in the interrupt, as a real one would
+        proc.wait(timeout=120)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+        proc.stdout.close()
+    assert not (work / "data" / "runs" / "thesis" / "station_mass" / "runs.csv").exists()  # removed by Snakemake
+    # what the issue saw: Snakemake alone leaves the missing intermediate missing, its readers being up to date
+    assert "Nothing to be done" in snakemake(work, "-n", "--rerun-incomplete").stdout
+    res = make_reproduce(work)
+    assert res.returncode == 0, res.stdout[-3000:]
+    assert "outputs missing" in res.stdout.splitlines()[0]
+    check_complete_and_consistent(work, before)

@@ -69,7 +69,7 @@ def test_the_console_gets_one_short_line_per_job_and_the_log_everything(tmp_path
     assert lines[0].startswith("reproduce: 1 of 2 jobs done (50 %), ")
     assert lines[1].startswith("reproduce: 2 of 2 jobs done (100 %), ") and "running" not in lines[1]
     assert lines[2].startswith("reproduce: done, 2 of 2 jobs in ") and "logs/reproduce.log" in lines[2]
-    assert (tmp_path / "logs" / "reproduce.log").read_text() == OUTPUT  # Snakemake's output, whole
+    assert (tmp_path / "logs" / "reproduce.log").read_text().endswith(OUTPUT)  # Snakemake's output, whole
 
 
 def test_a_running_job_is_named_with_its_wildcards():
@@ -112,3 +112,22 @@ def test_nothing_to_do_says_so(tmp_path):
     res = run_view(tmp_path, "Building DAG of jobs...\nNothing to be done (all requested files are present and up "
                              "to date).\n", 0)
     assert res.returncode == 0 and res.stdout.startswith("reproduce: nothing to be done, every output is up to date")
+
+
+def test_missing_outputs_become_targets_before_the_options(tmp_path):
+    # issue 25, item 2: an intermediate deleted by hand, or removed by an interrupted job, whose readers are up
+    # to date is never rebuilt by Snakemake alone; reproduce.py names it as a target (with `all`)
+    summary = ("output_file\tdate\trule\tlog-file(s)\tstatus\tplan\n"
+               "data/catalog.csv\tSat Dec 19 02:05:01 2026\tcollect_catalog\tlogs/c.log\tok\tno update\n"
+               "data/runs/thesis/baseline/runs.csv\t-\tsimulate_case\tlogs/s.log\tmissing\tupdate pending\n")
+    (tmp_path / "summary.txt").write_text(summary)
+    fake = tmp_path / "snakemake"
+    fake.write_text(f"#!{sys.executable}\nimport sys\n"
+                    f"if '--summary' in sys.argv: sys.stdout.write(open({str(tmp_path / 'summary.txt')!r}).read())\n"
+                    f"else: open({str(tmp_path / 'argv.txt')!r}, 'w').write(' '.join(sys.argv[1:]))\n")
+    fake.chmod(0o755)
+    res = subprocess.run([sys.executable, str(SCRIPT), str(fake), "-j2", "--configfile", "x.yaml"], cwd=tmp_path,
+                         capture_output=True, text=True, timeout=60)
+    assert res.returncode == 0, res.stderr
+    assert res.stdout.startswith("reproduce: 1 of 2 outputs missing")
+    assert (tmp_path / "argv.txt").read_text() == "all data/runs/thesis/baseline/runs.csv -j2 --configfile x.yaml"

@@ -8,9 +8,11 @@ one line whenever a job ends (on a terminal, rewritten in place, also when one s
 
     reproduce: 12 of 70 jobs done (17 %), 2 min 05 s; running: simulate_case thesis/station_mass, make_tables thesis
 
-and a closing line with the total time (or, when Snakemake fails, the error lines of the log and its path). The
-exit status is Snakemake's; Ctrl-C stops Snakemake
-(which stops its jobs) and exits with 130.
+Before it, ``snakemake --summary`` lists the DAG's outputs: those missing (deleted by hand, or removed by an
+interrupted job) are named as targets beside ``all``, so that they are rebuilt even where Snakemake alone would
+find "Nothing to be done" (:func:`missing_outputs`). The console ends with a line with the total time (or, when
+Snakemake fails, the error lines of the log and its path). The exit status is Snakemake's; Ctrl-C stops
+Snakemake (which stops its jobs) and exits with 130.
 """
 from __future__ import annotations
 
@@ -33,6 +35,7 @@ DATE = re.compile(r"^\[\w{3} \w{3} .*\d{4}\]\s*$")
 RESOURCES = re.compile(r"^\s+resources: ")
 ERROR = re.compile(r"(Error in rule|Exception|Error:|error:|Exiting because|LockException|MissingInput)")
 NOTHING = "Nothing to be done"
+TARGET = "all"  # the Snakefile's default rule: built along with the missing files named as targets
 
 
 def clock(seconds: float) -> str:
@@ -124,6 +127,20 @@ class View:
         self.stream.flush()
 
 
+def missing_outputs(argv: list[str], log) -> tuple[list[str], int]:
+    """(the DAG's output files that are missing, how many it has), from ``snakemake --summary`` with ``argv``.
+
+    Snakemake rebuilds a missing file only when something downstream has to run anyway: an intermediate deleted
+    by hand (a run folder's ``runs.csv``) or removed by an interrupted job, whose readers are up to date, stays
+    missing ("Nothing to be done"). Named as targets, they are rebuilt, and what reads them after them."""
+    res = subprocess.run([*argv, "--summary"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if res.returncode != 0:  # the real run will say why
+        return [], 0
+    rows = [line.split("\t") for line in res.stdout.splitlines()[1:] if line.count("\t") >= 4]
+    log.write(f"reproduce: snakemake --summary lists {len(rows)} outputs\n")
+    return [r[0] for r in rows if r[4].strip() == "missing"], len(rows)
+
+
 def main(argv: list[str]) -> int:
     if not argv:
         print(__doc__.split("\n\n")[1], file=sys.stderr)
@@ -131,6 +148,12 @@ def main(argv: list[str]) -> int:
     LOG.parent.mkdir(parents=True, exist_ok=True)
     view = View()
     with LOG.open("w", buffering=1) as log:
+        missing, total = missing_outputs(argv, log)
+        if missing and len(missing) < total:  # some deleted or interrupted: rebuild them (all missing: a fresh run)
+            print(f"reproduce: {len(missing)} of {total} outputs missing (deleted, or left by an interrupted run); "
+                  "rebuilding them and what depends on them", flush=True)
+            log.write("reproduce: missing outputs made targets: " + " ".join(missing) + "\n")
+            argv = [argv[0], TARGET, *missing, *argv[1:]]  # before the options: some take several values
         proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1,
                                 start_new_session=False)
         try:
