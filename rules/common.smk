@@ -44,6 +44,10 @@ for _runs in outdated_run_lists("data/runs"):
           file=sys.stderr)
 # Every sepipe.compose() of the jobs reads this workflow's conf/ (envvars: also passed on to cluster jobs).
 os.environ["SEPIPE_CONF_DIR"] = str(Path(workflow.basedir) / "conf")
+# A job stops when this Snakemake is gone, killed with SIGKILL (sepipe.pipeline.jobguard; on this host only).
+from sepipe.pipeline import jobguard as _jobguard
+
+os.environ[_jobguard.ENV] = _jobguard.stamp()
 
 
 envvars:
@@ -127,7 +131,7 @@ def report_figure(path, fig):
     """The PNG of thesis figure ``fig`` ("4_01") as a report item: category its preset, subcategory its case."""
     spec = _thesis_figure(fig)
     return report(path, caption="../workflow/report/thesis_figure.rst", category="{preset}",
-                  subcategory=spec.case or "design (no run)",
+                  subcategory=spec.case or "design",  # drawn from the preset alone: beside the design table
                   labels={"figure": f"Fig. 4.{spec.number}", "shows": spec.caption, "thesis": spec.numbers})
 
 

@@ -23,6 +23,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from . import files
+from .paths import check_output, check_run_dirs
 
 SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 INFO_FLAGS = ("help", "hydra_help", "shell_completion")  # Hydra prints something and runs nothing
@@ -95,40 +96,13 @@ def expand(overrides: list[str]) -> list[list[str]]:
     return [list(c) for c in itertools.product(*choices)]
 
 
-def check_output(value, probe: bool = True) -> None:
-    """``output``: null, or a file name ending in .nc in an existing folder this process can write in.
+def fixed_keys(overrides: list[str]) -> list[str]:
+    """The keys of ``overrides`` that are not swept (the same in every job of a ``-m`` sweep)."""
+    from hydra.core.override_parser.overrides_parser import OverridesParser
 
-    The folder is not created (a typo must not make folders, at ``/`` when run as root). ``probe``: create and
-    remove the temporary once, which also catches what permissions do not show (a read-only file system, root).
-    Raises ValueError naming ``output``.
-    """
-    if value is None:
-        return
-    text = str(value)
-    if not text.strip():
-        raise ValueError("output: empty; give a file name ending in .nc, or output=null for the default "
-                         "(run.nc in Hydra's run folder)")
-    path = Path(text)
-    if path.is_dir():
-        raise ValueError(f"output: {text!r} is a folder; give a file name ending in .nc, "
-                         f"e.g. output={path / 'run.nc'}")
-    if path.suffix.lower() != ".nc":
-        raise ValueError(f"output: must be a file name ending in .nc (a NetCDF file), got {text!r}")
-    folder = path.parent
-    if not folder.exists():
-        raise ValueError(f"output: the folder {str(folder)!r} does not exist; create it first (got {text!r})")
-    if not folder.is_dir():
-        raise ValueError(f"output: {str(folder)!r} is not a folder (got {text!r})")
-    if path.exists() and not path.is_file():
-        raise ValueError(f"output: {text!r} exists and is not a regular file")
-    if not os.access(folder, os.W_OK | os.X_OK):
-        raise ValueError(f"output: cannot write in the folder {str(folder)!r} (permission denied)")
-    if probe:
-        try:
-            files.probe_writable(path)
-        except OSError as exc:
-            raise ValueError(f"output: cannot write in the folder {str(folder)!r} "
-                             f"({exc.strerror or exc})") from None
+    parsed = OverridesParser.create().parse_overrides(
+        [o for o in overrides if not o.lstrip("+~").startswith("hydra")])
+    return sorted({ov.key_or_group for ov in parsed if not ov.is_sweep_override()})
 
 
 def prevalidate(argv: list[str], probe: bool = True) -> list[str]:
@@ -144,16 +118,23 @@ def prevalidate(argv: list[str], probe: bool = True) -> list[str]:
 
     args = get_args_parser().parse_args(argv)
     combos = expand(list(args.overrides))
-    outputs = []
+    outputs, warned = [], []
     for combo in combos:
-        cfg = compose(combo, config_name=args.config_name or "config")
+        cfg = compose(combo, config_name=args.config_name or "config", strict=True)
         if len(combos) > 1 and cfg.output is not None:
             raise ValueError("output: must be null in a sweep (each job writes run.nc in its own directory)")
         check_output(cfg.output, probe=probe)
         outputs.append(cfg.output)
+        for note in cfg.ignored:  # from a preset or a case file (compose refuses those the overrides name)
+            if note not in warned:
+                warned.append(note)
+                _say(f"sepipe-run: warning: {note} (recorded in the run's config under 'ignored')")
+    check_run_dirs(args.overrides, multirun=args.multirun, probe=probe)
     user_run_dir = any(o.lstrip("+").startswith(("hydra.run.dir=", "hydra.output_subdir=", "hydra/job_logging="))
                        for o in args.overrides)
-    if args.multirun or user_run_dir or len(outputs) != 1 or outputs[0] is None:
+    if args.multirun:  # name each job's folder by the keys the sweep varies only (conf/config.yaml)
+        return [f"hydra.job.config.override_dirname.exclude_keys=[{','.join(fixed_keys(args.overrides))}]"]
+    if user_run_dir or len(outputs) != 1 or outputs[0] is None:
         return []
     return ["hydra.run.dir=.", "hydra.output_subdir=null", "hydra/job_logging=stdout"]
 
@@ -162,7 +143,7 @@ def _task(cfg) -> None:
     """The Hydra task: validate, simulate, write (one line and exit 2 on a bad value or an unwritable output)."""
     from hydra.core.hydra_config import HydraConfig
 
-    from . import progress
+    from . import progress, testhooks
     from .api import simulate
     from .validation import validate
 
@@ -171,7 +152,7 @@ def _task(cfg) -> None:
         check_output(cfg.output, probe=False)
         out = Path(cfg.output) if cfg.output else Path(HydraConfig.get().runtime.output_dir) / "run.nc"
         label = out.stem if cfg.output else out.parent.name  # a multirun's job: its folder, 0, 1, ...
-        with progress.from_environment(label, cfg.sim.duration_h) as report:
+        with progress.from_environment(label, cfg.sim.duration_h) as report, testhooks.run_events():
             ds = simulate(cfg)  # some bad values show only once the model is built (an unstable equilibrium)
             report.stage("writing the NetCDF")
             try:
@@ -308,6 +289,11 @@ def run() -> None:
 
     argv = sys.argv[1:]
     args = get_args_parser().parse_args(argv)  # exits itself on --version or an unknown flag
+    if args.help:  # ours: groups, main keys with units and ranges, examples (Hydra's: --hydra-help)
+        from .helptext import text
+
+        print(text())
+        return
     if any(getattr(args, flag) for flag in INFO_FLAGS):
         _hydra_app()()
         return

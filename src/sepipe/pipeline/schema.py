@@ -141,6 +141,7 @@ class ModelConfig:
 class SimConfig:
     duration_h: float = 24.0
     output_step_min: float = 2.0
+    max_output_mb: float = 1000.0  # refuse a run whose output is estimated larger (sepipe.pipeline.size)
     initial: Initial = Initial.rest
     initial_station_offset_km: float = 0.0
     initial_shape: Shape = Shape.static_load
@@ -199,13 +200,16 @@ class Config:
     control: ControlConfig = field(default_factory=ControlConfig)
     environment: EnvironmentConfig = field(default_factory=EnvironmentConfig)
     sweep: SweepConfig = field(default_factory=SweepConfig)
+    # written by validate(): the keys set away from their default that this model does not read
+    # (sepipe.pipeline.inert), so a stored config says what was not applied
+    ignored: List[str] = field(default_factory=list)
 
 
 SOLVERS = ("RK45", "DOP853", "Radau", "BDF", "LSODA", "RK23")
 
 
 def register() -> None:
-    """Register the schema as ``base_config`` and the ``sepipe_pid`` resolver (idempotent).
+    """Register the schema as ``base_config`` and the ``sepipe_pid`` and ``sepipe_subdir`` resolvers (idempotent).
 
     ``sepipe_pid`` makes Hydra's default run/sweep folders unique per process, so two runs started in the
     same second never share a folder.
@@ -213,6 +217,16 @@ def register() -> None:
     ConfigStore.instance().store(name="base_config", node=Config)
     if not OmegaConf.has_resolver("sepipe_pid"):
         OmegaConf.register_new_resolver("sepipe_pid", lambda: str(os.getpid()))
+    if not OmegaConf.has_resolver("sepipe_subdir"):
+        OmegaConf.register_new_resolver("sepipe_subdir", sweep_subdir)
+
+
+def sweep_subdir(num, overrides="") -> str:
+    """A multirun job's folder: its number and the overrides that differ between jobs (``sepipe-run`` leaves the
+    others out of Hydra's ``override_dirname``), e.g. ``1-station.mass_t=100``; no ``/``, at most 120 characters."""
+    text = str(overrides or "").replace("/", "_").replace(os.sep, "_")
+    name = f"{num}-{text}" if text else str(num)
+    return name if len(name) <= 120 else name[:120]
 
 
 register()

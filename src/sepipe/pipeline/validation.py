@@ -7,6 +7,7 @@ from omegaconf import DictConfig
 from ..physics.longitudinal.integrate import BACKENDS
 from ..physics.params import KM, check_range
 from ..physics.transit.profile import Transit
+from . import inert, size
 from .parameters import geometry_checks, to_params, unstretched_length_km
 from .schema import SOLVERS, Actuator, Dynamics, Method, Motion, Place
 
@@ -59,6 +60,8 @@ def validate(cfg: DictConfig) -> None:
     if abs(steps - round(steps)) > 1e-9 * max(steps, 1.0):
         raise ValueError(f"sim.output_step_min: must divide sim.duration_h * 60 = {s.duration_h * 60:g} min "
                          f"(got {s.output_step_min:g})")
+    _check("sim.max_output_mb", s.max_output_mb, 0.0, lo_open=True)
+    size.check(cfg)  # before the model is built: a tiny step would fill the memory first
     if s.solver not in SOLVERS:
         raise ValueError(f"sim.solver: must be one of {', '.join(SOLVERS)} (got {s.solver!r})")
     _check("sim.stress_margin", s.stress_margin, 0.0, 10.0)
@@ -66,6 +69,7 @@ def validate(cfg: DictConfig) -> None:
         validate_transit(cfg)
     validate_control(cfg)
     validate_dynamics(cfg)
+    inert.record(cfg)
 
 
 def validate_dynamics(cfg: DictConfig) -> None:
@@ -84,7 +88,7 @@ def validate_dynamics(cfg: DictConfig) -> None:
         return
     if Actuator(cfg.control.actuator) is not Actuator.none:
         raise ValueError("control.actuator: the planar model has no actuator yet (control.actuator must be "
-                         f"none with model.dynamics=planar; got {cfg.control.actuator})")
+                         f"none with model.dynamics=planar; got {Actuator(cfg.control.actuator).value})")
     if s.solver != "DOP853":
         raise ValueError(f"sim.solver: a planar run integrates with DOP853 (got {s.solver})")
     if Motion(cfg.climber.motion) is Motion.transit and Method(m.method) is not Method.assumed_modes:
