@@ -1,8 +1,8 @@
 """The planar section of report/STUDIES.md and its figures (rendering/report/planar.py, rendering/planar_figures.py)
-on a small synthetic catalog: every number in the text is the catalog's, missing cases say so."""
+on a small synthetic catalog: every number in the text is the catalog's, missing cases say so. The numbers and
+verdicts themselves are checked by value in tests/test_planar_verdicts.py."""
 from __future__ import annotations
 
-import numpy as np
 import pandas as pd
 
 from sepipe.rendering import planar_figures
@@ -64,9 +64,11 @@ def test_section_numbers_come_from_the_inputs():
     assert "no counterweight scale rows" in text
 
 
-def test_converged_index():
-    assert planar._converged(np.array([1.0, 1.1, 1.1001, 1.10011])) == 1
-    assert planar._converged(np.array([1.0, 2.0])) is None
+def test_no_unfilled_fields():
+    conv, periods = _tables()
+    for cat in (_catalog(), pd.DataFrame({"case": []})):
+        text = planar.planar_markdown(cat, conv, periods, {"libration": "f/lib.png"})
+        assert "{" not in text and "}" not in text and "nan" not in text.lower().split()
 
 
 def test_missing_cases_are_named():
