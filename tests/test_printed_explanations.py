@@ -21,7 +21,8 @@ from sepipe.forensics.explanations import (LITERAL_FAMILY, Explanation, default_
 from sepipe.physics.discretization import assumed_modes
 from sepipe.physics.params import KM, TONNE
 from sepipe.physics.longitudinal.statics import solve_equilibrium
-from sepipe.rendering.report.printed import discrimination, explanations_markdown
+from sepipe.analysis.printed_verdicts import discrimination
+from sepipe.rendering.report.printed import explanations_markdown
 
 
 @pytest.fixture(scope="module")
