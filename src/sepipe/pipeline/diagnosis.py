@@ -57,7 +57,7 @@ def statics_fail(cfg: DictConfig) -> str | None:
     """None if the static equilibrium of ``cfg`` is found and stable, else why not (one line)."""
     from ..physics.longitudinal.modal import linear_modes
     from ..physics.longitudinal.statics import solve_equilibrium
-    from .api import build_model
+    from .build import build_model
     from .validation import validate
 
     try:
