@@ -147,3 +147,10 @@ def test_an_enum_is_shown_by_its_value_not_its_python_name(overrides, key, shown
     with pytest.raises(ValueError) as err:
         compose(overrides)
     assert str(err.value).startswith(f"{key}: ") and shown in str(err.value) and "Actuator." not in str(err.value)
+
+
+def test_an_integration_failure_names_the_changed_solver_key_too():
+    # a sound equilibrium, a failed integration: the keys changed from the case, solver settings included
+    err = diagnosis.explain(compose(["sim.rtol=1e-12"]), RuntimeError("integration failed (cyrk DOP853): step"))
+    assert str(err).startswith("sim.rtol: no run is possible with sim.rtol = 1e-12 (integration failed")
+    assert str(err).endswith("the case has sim.rtol = 1e-09")

@@ -1,7 +1,7 @@
 """Which key made a run impossible: a case with no static equilibrium, an unstable one, or an integration that
 fails, reported as bad input (a ValueError) naming the key, not the numerical error of the solver.
 
-The candidates are the physical keys (:data:`KEYS`) whose value differs from the case as shipped (the
+The candidates are the keys (the physical ones of :data:`KEYS` first) whose value differs from the case as shipped (the
 ``case`` and ``constants`` preset the config names, composed without overrides). Each is put back to the case's
 value alone: a key whose own value breaks the equilibrium is the one named, with the limit where the
 equilibrium stops being stable or found (searched between the two values, :func:`_limit`). An integration
@@ -22,6 +22,7 @@ KEYS = ("constants.earth_radius_km", "constants.mu_km3_s2", "constants.day_h", "
         "constants.youngs_modulus_gpa", "constants.prestrain", "ribbon.length_km", "ribbon.lower_length_km",
         "ribbon.upper_length_km", "station.mass_t", "counterweight.mass_t", "counterweight.scale",
         "climber.mass_kg", "climber.position_km")
+IGNORED = ("name", "title", "output", "sweep", "ignored", "constants.name")  # not inputs of the physics
 SEARCH_STEPS = 10  # bisections of the limit: a factor 2^(-10) of the interval (in log where both are > 0)
 SLOW_CHECK_S = 1.0  # a model this slow to check gets no limit search
 
@@ -37,13 +38,26 @@ def reference(cfg: DictConfig) -> DictConfig | None:
         return None
 
 
-def changed(cfg: DictConfig, ref: DictConfig) -> list[tuple[str, object, object]]:
-    """(key, value, the case's value) of every key of :data:`KEYS` that differs."""
+def _leaves(node, prefix="") -> list[str]:
     out = []
-    for key in KEYS:
+    for k in node.keys():
+        key = f"{prefix}{k}"
+        if key in IGNORED:
+            continue
+        v = node._get_node(k)
+        out += _leaves(v, f"{key}.") if isinstance(v, DictConfig) else [key]
+    return out
+
+
+def changed(cfg: DictConfig, ref: DictConfig) -> list[tuple[str, object, object]]:
+    """(key, value, the case's value) of every key that differs: those of :data:`KEYS` (the physical ones)
+    first, then the others (``model.*``, ``sim.*``, ...), in the config's order."""
+    keys = [*KEYS, *(k for k in _leaves(cfg) if k not in KEYS)]
+    out = []
+    for key in keys:
         value, was = OmegaConf.select(cfg, key), OmegaConf.select(ref, key)
         if value != was:
-            out.append((key, value, was))
+            out.append((key, getattr(value, "value", value), getattr(was, "value", was)))
     return out
 
 
@@ -110,13 +124,13 @@ def explain(cfg: DictConfig, exc: BaseException) -> ValueError | None:
     if not diffs:
         return None
     why = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-    start = time.monotonic()
-    own = statics_fail(cfg)
-    slow = time.monotonic() - start > SLOW_CHECK_S
+    own = statics_fail(cfg)  # the first check also pays for imports and compiled kernels: not timed
     if own is not None:  # the statics fail: find the key whose own value makes them fail
         for key, value, was in diffs:
+            start = time.monotonic()
             if statics_fail(_with(cfg, key, was)) is not None:
                 continue
+            slow = time.monotonic() - start > SLOW_CHECK_S
             text = f"{key}: no stable static equilibrium with {key} = {_fmt(value)} ({own})"
             numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (value, was))
             limit = None if slow or not numeric else _limit(cfg, key, float(value), float(was))
