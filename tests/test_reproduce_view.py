@@ -131,3 +131,7 @@ def test_missing_outputs_become_targets_before_the_options(tmp_path):
     assert res.returncode == 0, res.stderr
     assert res.stdout.startswith("reproduce: 1 of 2 outputs missing")
     assert (tmp_path / "argv.txt").read_text() == "all data/runs/thesis/baseline/runs.csv -j2 --configfile x.yaml"
+    # run through an interpreter (`python -m snakemake` in the tests): the targets still follow "snakemake"
+    res = subprocess.run([sys.executable, str(SCRIPT), sys.executable, str(fake), "-j2"], cwd=tmp_path,
+                         capture_output=True, text=True, timeout=60)
+    assert res.returncode == 0 and (tmp_path / "argv.txt").read_text() == "all data/runs/thesis/baseline/runs.csv -j2"

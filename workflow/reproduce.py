@@ -153,7 +153,8 @@ def main(argv: list[str]) -> int:
             print(f"reproduce: {len(missing)} of {total} outputs missing (deleted, or left by an interrupted run); "
                   "rebuilding them and what depends on them", flush=True)
             log.write("reproduce: missing outputs made targets: " + " ".join(missing) + "\n")
-            argv = [argv[0], TARGET, *missing, *argv[1:]]  # before the options: some take several values
+            at = next((k + 1 for k, a in enumerate(argv) if Path(a).name == "snakemake"), 1)  # `python -m snakemake`
+            argv = [*argv[:at], TARGET, *missing, *argv[at:]]  # before the options: some take several values
         proc = subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1,
                                 start_new_session=False)
         try:
