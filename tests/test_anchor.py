@@ -129,12 +129,20 @@ def test_compiled_and_python_paths_agree(decay):
     (["control.actuator=counterweight", "case=transit_speed", "control.delay_s=5"], "control.delay_s"),
     (["control.actuator=anchor", "control.gain=0"], "control.gain"),
     (["control.actuator=anchor", "control.max_rate_m_s=0"], "control.max_rate_m_s"),
-    (["control.actuator=anchor", "model.method=fem"], "model.method"),
     (["control.actuator=anchor", "control.max_stroke_km=0"], "control.max_stroke_km"),
 ])
 def test_bad_control_input_names_the_key(change, key):
     with pytest.raises(ValueError, match=key.replace(".", r"\.")):
         sepipe.compose(["constants=consistent", *change])
+
+
+def test_a_controlled_fem_run_is_refused_but_its_modes_are_not():
+    """Issue 27: sepipe.modes takes a controlled FEM ribbon; a run with it is refused before any computation."""
+    cfg = sepipe.compose(["constants=consistent", "control.actuator=anchor", "model.method=fem",
+                          "model.n_elements=40"])
+    with pytest.raises(ValueError, match=r"model\.method"):
+        sepipe.simulate(cfg)
+    assert sepipe.modes(cfg)["growth_rate"].max() < 0.0
 
 
 def test_naming_the_actuator_gives_the_optimal_controller():

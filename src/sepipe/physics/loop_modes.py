@@ -45,11 +45,14 @@ class Loop:
     c: float
     static_rise: float
     residual_mass: float
+    border: np.ndarray  # states with dense rows or columns (b, its rate, the sensor's), for BorderedSolve
+    servo_ideal: bool = False
 
     @property
     def servo_lag_s(self) -> float:
-        """m_res / C (s): the relaxation time of b to its command, a residue of the discretization (AC11)."""
-        return self.residual_mass / self.c
+        """m_res / C (s): the relaxation time of b to its command, a residue of the discretization (AC11);
+        0 with ``servo_ideal``."""
+        return 0.0 if self.servo_ideal else self.residual_mass / self.c
 
 
 def shift_vector(model: Model, site: str) -> np.ndarray:
@@ -89,8 +92,12 @@ def augmented(model: Model, site: str) -> Model:
 
 def loop(model: Model, q_ref, site: str, impedance: float, gain: float, delay_s: float = 0.0, stages: int = 4,
          centering_s: float = np.inf, filter_s: float = 0.0, kb_error: float = 0.0,
-         sensor_gain_error: float = 0.0) -> Loop:
-    """The loop of the ``site`` actuator with dashpot C = ``impedance`` / ``gain`` (kg/s) about ``q_ref``."""
+         sensor_gain_error: float = 0.0, servo_ideal: bool = False) -> Loop:
+    """The loop of the ``site`` actuator with dashpot C = ``impedance`` / ``gain`` (kg/s) about ``q_ref``.
+
+    ``servo_ideal``: b follows its command exactly, b' = (T_m - kappa b) / C (AC22), instead of relaxing to it
+    within m_res / C (AC11): the continuum's massless foot. Needs a sensor or a filter (``delay_s`` or
+    ``filter_s`` > 0), whose state T_m the command reads."""
     aug = augmented(model, site)
     n = model.n
     n1 = n + 1
@@ -117,18 +124,54 @@ def loop(model: Model, q_ref, site: str, impedance: float, gain: float, delay_s:
         Kb = Kb + eb @ tension  # F gains -dT_a ...
     elif gm != 1.0:
         Kb = Kb - (gm - 1.0) * (eb @ tension)  # T_m = gm T_a without a sensor
+    if servo_ideal:
+        if not m:
+            raise ValueError("servo_ideal: needs delay_s > 0 or filter_s > 0")
+        return _ideal_servo(n, Mb, Hb, a, dTa, kappa, c, gm, k, delay_s, filter_s, static_rise, residual_mass)
     E = sp.block_diag([sp.identity(n1), Mb] + ([sp.identity(m)] if m else []), format="csc")
     if not m:
         A = sp.bmat([[None, sp.identity(n1)], [-Kb, -c * (eb @ eb.T)]], format="csc")
     else:
-        rates = [k / delay_s] * k + ([1.0 / filter_s] if nf else [])
-        first = sp.vstack([rates[0] * tension, sp.csr_matrix((m - 1, n1))])  # z_1 (or f) reads dT_a
-        chain = sp.diags([-np.array(rates), np.array(rates[1:])], [0, -1], shape=(m, m))
+        first, chain = _sensor_rows(dTa, k, delay_s, filter_s, n1)  # z_1 (or f) reads dT_a
         drive = sp.csc_matrix(([gm], ([n], [m - 1])), shape=(n1, m))  # ... and the sensor's last state
         A = sp.bmat([[None, sp.identity(n1), None], [-Kb, -c * (eb @ eb.T), drive], [first, None, chain]],
                     format="csc")
     return Loop(E=E, A=A, n=n, kappa=float(kappa), c=float(c), static_rise=float(static_rise),
-                residual_mass=residual_mass)
+                residual_mass=residual_mass, border=np.r_[n, n1 + n, np.arange(2 * n1, 2 * n1 + m)])
+
+
+def _sensor_rows(dTa, k, delay_s, filter_s, ny):
+    """Rows of the sensor lags and the filter (AC10, AC17): (input from y (m, ny), chain (m, m))."""
+    nf = 1 if filter_s > 0 else 0
+    m = k + nf
+    rates = [k / delay_s] * k + ([1.0 / filter_s] if nf else [])
+    first = sp.vstack([rates[0] * sp.csr_matrix(dTa[None, :ny]), sp.csr_matrix((m - 1, ny))])
+    chain = sp.diags([-np.array(rates), np.array(rates[1:])], [0, -1], shape=(m, m))
+    return first, chain
+
+
+def _ideal_servo(n, Mb, Hb, a, dTa, kappa, c, gm, k, delay_s, filter_s, static_rise, residual_mass) -> Loop:
+    """x = (dq, db, qdot, z, f): b' = (gm T_m - kappa b) / C and M qdot' + a b'' = -H dq + e db (AC22), b''
+    written through the states' derivatives, so that it sits in E."""
+    first, chain = _sensor_rows(dTa, k, delay_s, filter_s, n + 1)
+    m = chain.shape[0]
+    size = 2 * n + 1 + m
+    tm = size - 1
+    E = sp.lil_matrix((size, size))
+    E.setdiag(1.0)
+    E = E.tocsr()
+    coupling = sp.csc_matrix((np.r_[-a * kappa / c, a * gm / c],
+                              (np.r_[np.arange(n), np.arange(n)], np.r_[np.full(n, n), np.full(n, tm)])),
+                             shape=(n, size))
+    E = sp.vstack([E[:n + 1], sp.hstack([sp.csr_matrix((n, n + 1)), Mb[:n, :n], sp.csr_matrix((n, m))])
+                   + coupling, E[2 * n + 1:]]).tocsc()
+    db_row = sp.csr_matrix(([-kappa / c, gm / c], ([0, 0], [n, tm])), shape=(1, size))
+    A = sp.bmat([[None, None, sp.identity(n), None],
+                 [db_row[:, :n], db_row[:, n:n + 1], None, db_row[:, 2 * n + 1:]],
+                 [-Hb[:n, :n], -Hb[:n, n:n + 1], None, None],
+                 [first[:, :n], first[:, n:n + 1], None, chain]], format="csc")
+    return Loop(E=E, A=A, n=n, kappa=float(kappa), c=float(c), static_rise=float(static_rise),
+                residual_mass=residual_mass, border=np.r_[n, np.arange(2 * n + 1, size)], servo_ideal=True)
 
 
 def eigenvalues(lp: Loop) -> np.ndarray:
@@ -138,15 +181,48 @@ def eigenvalues(lp: Loop) -> np.ndarray:
     if lp.A.shape[0] > DENSE_MAX:
         raise ValueError(f"state of {lp.A.shape[0]} > {DENSE_MAX}: use eigenvalues_near")
     lam = sla.eigvals(lp.A.toarray(), lp.E.toarray())
-    lam = lam[np.isfinite(lam)]
-    return lam[lam.imag >= 0.0]
+    return upper_half(lam[np.isfinite(lam)])
+
+
+def upper_half(lam: np.ndarray) -> np.ndarray:
+    """One of each conjugate pair (Im >= 0), real roots once (|Im| within 1e-9 |lambda| counts as real)."""
+    real = np.abs(lam.imag) <= 1e-9 * np.abs(lam)
+    return np.where(real, lam.real + 0j, lam)[real | (lam.imag > 0)]
+
+
+class BorderedSolve:
+    """(A - sigma E)^-1 by block elimination: the ribbon's coordinates and velocities (banded for finite
+    elements) factored once by sparse LU, the few actuator and sensor states (whose rows and columns are dense:
+    a, e and dT_a) through a small Schur complement, so that no fill-in spreads from them."""
+
+    def __init__(self, lp: Loop, sigma: complex):
+        K = (lp.A - sigma * lp.E).astype(complex).tocsc()
+        size = lp.A.shape[0]
+        border = lp.border
+        inner = np.setdiff1d(np.arange(size), border)
+        self.b, self.i = border, inner
+        Kr = K.tocsr()
+        self.KIB = Kr[inner][:, border].toarray()
+        self.KBI = Kr[border][:, inner].tocsr()
+        KBB = Kr[border][:, border].toarray()
+        self.lu = spla.splu(Kr[inner][:, inner].tocsc(), permc_spec="COLAMD")
+        self.X = self.lu.solve(self.KIB)
+        self.S = np.linalg.inv(KBB - self.KBI @ self.X)
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        yI = self.lu.solve(rhs[self.i])
+        xB = self.S @ (rhs[self.b] - self.KBI @ yI)
+        out = np.empty(rhs.shape, dtype=complex)
+        out[self.b] = xB
+        out[self.i] = yI - self.X @ xB
+        return out
 
 
 def eigenvalues_near(lp: Loop, target: complex, k: int = 12) -> np.ndarray:
     """The ``k`` eigenvalues (1/s) nearest ``target`` (1/s): Arnoldi on (A - target E)^-1 E (shift-invert)."""
-    lu = spla.splu((lp.A - target * lp.E).astype(complex).tocsc(), permc_spec="COLAMD")
+    inv = BorderedSolve(lp, target)
     E = lp.E.astype(complex)
-    op = spla.LinearOperator(lp.A.shape, matvec=lambda x: lu.solve(E @ x), dtype=complex)
+    op = spla.LinearOperator(lp.A.shape, matvec=lambda x: inv.solve(E @ x), dtype=complex)
     nu = spla.eigs(op, k=min(k, lp.A.shape[0] - 2), which="LM", return_eigenvectors=False, tol=1e-12)
     lam = target + 1.0 / nu
     return lam[np.argsort(np.abs(lam - target))]

@@ -17,6 +17,7 @@ from ..physics.params import HOUR, KM, Params
 from ..physics.statics import solve_equilibrium
 from .control_run import simulate_control
 from .dataset import modes_dataset, run_dataset
+from .loop_run import closed_loop_modes
 from .parameters import to_params
 from .planar_run import compute_modes as compute_planar_modes
 from .planar_run import planar_modes_dataset, simulate_planar
@@ -48,8 +49,15 @@ def modes(cfg: DictConfig) -> xr.Dataset:
 
     With ``model.dynamics=planar``: the in-plane (gyroscopic) and out-of-plane modes, longest first, with
     ``mode_label`` (pendulum, lateral, longitudinal, out_of_plane_pendulum, out_of_plane), ``mode_plane`` and
-    ``kinetic_fraction`` (:func:`sepipe.pipeline.planar_run.planar_modes_dataset`)."""
-    validate(cfg)
+    ``kinetic_fraction`` (:func:`sepipe.pipeline.planar_run.planar_modes_dataset`).
+
+    With ``control.actuator`` set: the closed-loop modes at the configured resolution (``model.n_modes``, or
+    ``model.method=fem`` with ``model.n_elements``), longest first, with ``period`` (h), ``damping_ratio`` and
+    ``growth_rate`` (1/h, positive = growing), and the fastest-growing mode in the attributes
+    (:func:`sepipe.pipeline.loop_run.closed_loop_modes`)."""
+    validate(cfg, linear=True)
+    if Actuator(cfg.control.actuator) is not Actuator.none and Dynamics(cfg.model.dynamics) is not Dynamics.planar:
+        return closed_loop_modes(cfg, build_model)
     model = build_model(cfg)
     eq = solve_equilibrium(model)
     if Dynamics(cfg.model.dynamics) is Dynamics.planar:  # in- and out-of-plane, labelled (planar_run)

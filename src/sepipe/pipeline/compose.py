@@ -95,7 +95,7 @@ def compose(overrides: list[str] | None = None, config_name: str = "config") -> 
         except (HydraException, OmegaConfBaseException) as exc:
             raise ConfigError(explain(exc)) from exc
     try:
-        validate(cfg)
+        validate(cfg, linear=True)  # a run's own checks (a controlled FEM ribbon) follow in simulate / sepipe-run
     except OmegaConfBaseException as exc:  # e.g. a section deleted with ~station
         raise ConfigError(explain(exc)) from exc
     return cfg

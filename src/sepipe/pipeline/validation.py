@@ -15,8 +15,9 @@ def _check(key: str, value, lo=None, hi=None, lo_open=False):
     check_range(key, value, lo, hi, lo_open)
 
 
-def validate(cfg: DictConfig) -> None:
-    """Range checks of every key, before any computation. Raises ValueError naming the key.
+def validate(cfg: DictConfig, linear: bool = False) -> None:
+    """Range checks of every key, before any computation. Raises ValueError naming the key. ``linear``: for
+    the linear modes only (``sepipe.modes``), where a controlled ribbon may also be a finite-element one.
 
     Writes the derived transit settings into ``cfg`` on the way (:func:`derive`; idempotent), so that every
     entry point (``compose``, ``sepipe-run``, the API) sees the same numbers."""
@@ -63,7 +64,7 @@ def validate(cfg: DictConfig) -> None:
     _check("sim.stress_margin", s.stress_margin, 0.0, 10.0)
     if Motion(cfg.climber.motion) is Motion.transit:
         validate_transit(cfg)
-    validate_control(cfg)
+    validate_control(cfg, linear)
     validate_dynamics(cfg)
 
 
@@ -165,8 +166,9 @@ def validate_transit(cfg: DictConfig) -> None:
                          f"{s.duration_h:g} h; lengthen the run or set climber.allow_unfinished=true")
 
 
-def validate_control(cfg: DictConfig) -> None:
-    """Checks of ``control.*``: ranges, and the combinations not implemented yet."""
+def validate_control(cfg: DictConfig, linear: bool = False) -> None:
+    """Checks of ``control.*``: ranges, and the combinations not implemented yet (``linear``: the closed-loop
+    modes of any discretization, :mod:`sepipe.pipeline.loop_run`)."""
     c = cfg.control
     actuator = Actuator(c.actuator)
     if actuator is Actuator.none:
@@ -174,8 +176,9 @@ def validate_control(cfg: DictConfig) -> None:
     if Motion(cfg.climber.motion) is Motion.transit and c.delay_s != 0.0:
         raise ValueError("control.delay_s: a sensor delay with climber.motion=transit is not implemented yet; "
                          f"must be 0 (got {c.delay_s:g})")
-    if Method(cfg.model.method) is not Method.assumed_modes:
-        raise ValueError(f"model.method: the {actuator.value} actuator needs assumed_modes (a dense model)")
+    if Method(cfg.model.method) is not Method.assumed_modes and not linear:
+        raise ValueError(f"model.method: a run with the {actuator.value} actuator needs assumed_modes (a dense "
+                         "model; sepipe.modes also takes fem)")
     if c.gain is not None:
         _check("control.gain", c.gain, 0.0, 100.0, lo_open=True)
     _check("control.max_stroke_km", c.max_stroke_km, 0.0, 1.0e4, lo_open=True)
