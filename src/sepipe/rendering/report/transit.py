@@ -101,8 +101,11 @@ def _mass(cat: pd.DataFrame) -> str:
     if g.empty:
         return fill(T, "not_computed", case="transit_mass")
     m, res = g["climber_mass_kg"].values, g["residual_amplitude_km"].values
-    flagged = (g["ribbon_slack"] > 0) | (g["stress_exceeded"] > 0)
-    ok = g[~flagged]
+    invalid = g["ribbon_slack"] > 0  # compression somewhere: invalid until a tension-only cable model exists
+    ok = g[~invalid]
+    bad = g[invalid]
+    validity = (fill(T, "mass.validity", mass_bad=bad["climber_mass_kg"].min(), n_bad=len(bad), n=len(g))
+                if len(bad) else fill(T, "mass.validity.all", n=len(g)))
     per_tonne_ok = ok["residual_amplitude_km"] / (ok["climber_mass_kg"] / 1e3)
     flags = {}
     for name, col in (("slack", "ribbon_slack"), ("stress", "stress_exceeded")):
@@ -110,9 +113,10 @@ def _mass(cat: pd.DataFrame) -> str:
         flags[name] = (fill(T, f"flag.{name}.at", mass=hit["climber_mass_kg"].iloc[0]) if not hit.empty
                        else fill(T, f"flag.{name}.never"))
     exponent = _exponent(m, res)
+    exponent_ok = _exponent(ok["climber_mass_kg"], ok["residual_amplitude_km"])
     text = fill(T, "mass.text", speed_kmh=g["climber_speed_km_h"].iloc[0], mass_lo=m[0], mass_hi=m[-1],
-                exponent=exponent, n=len(g), law=_law(exponent),
-                exponent_ok=_exponent(ok["climber_mass_kg"], ok["residual_amplitude_km"]), n_ok=len(ok),
+                exponent=exponent, n=len(g), law=_law(exponent_ok), validity=validity,
+                exponent_ok=exponent_ok, n_ok=len(ok),
                 per_tonne_lo=per_tonne_ok.min() if len(ok) else None,
                 per_tonne_hi=per_tonne_ok.max() if len(ok) else None, per_tonne_max=res[-1] / (m[-1] / 1e3),
                 slack=" ".join(x for x in (flags["slack"], _slack_reason(g)) if x), stress=flags["stress"],
@@ -120,9 +124,10 @@ def _mass(cat: pd.DataFrame) -> str:
                 stress_ratio_hi=g["max_stress_ratio"].iloc[-1])
     rows = [[fmt(r.climber_mass_kg, "{:g}"), _km(r.peak_dynamic_km), _km(r.residual_amplitude_km),
              _km(r.residual_amplitude_km / (r.climber_mass_kg / 1e3)), fmt(r.max_stress_ratio, "{:.4f}"),
-             _flag(r.ribbon_slack), _flag(r.stress_exceeded)] for r in g.itertuples()]
+             _flag(r.ribbon_slack), _flag(r.stress_exceeded), "no" if r.ribbon_slack > 0 else "yes"]
+            for r in g.itertuples()]
     return text + "\n\n" + md_table(["mass (kg)", "peak (km)", "residual (km)", "residual per tonne (km)",
-                                     "max stress / design", "ribbon slack", "stress exceeded"], rows)
+                                     "max stress / design", "ribbon slack", "stress exceeded", "valid"], rows)
 
 
 def _member(row) -> str:
