@@ -14,9 +14,10 @@ climber:
   speed_km_h: 200.0
   ramp_min: 10.0
 model:
-  # 12 Legendre functions per segment: the 500 km/h member's residual changes by 2.7 % from N = 8 to 12 and by
-  # 0.03 % from 12 to 16 (the two-climber cancellation at T1/2: 5 % from 8 to 12); see also
-  # tests/test_transit_methods.py
+  # 12 Legendre functions per segment. The residual at N = 12 against N = 24 (measured with sepipe.simulate,
+  # thesis preset, issue 27): 0.98855 km against 0.99180 km at 200 km/h (0.33 % short; N = 16: 0.014 %), and
+  # 2.39298 km against 2.39214 km at 500 km/h (0.035 % long); from N = 8 to 12 they change by 3.8 % and 2.7 %
+  # (the two-climber cancellation at T1/2: 5 % from 8 to 12); see also tests/test_transit_methods.py
   basis: legendre
   n_modes: 12
 sim:

@@ -20,8 +20,8 @@ from ..pipeline.control_run import feedback
 DELAYS_S = (0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0)
 # meshes (elements per segment) as n_elements * tau (s): the growing band sits at omega ~ 4 / tau, so a mesh
 # resolves it when its elements are a fixed fraction of c tau; the counterweight's loop (g = 1.85) needs finer
-MESH_TAU_S = {"anchor": (2500.0, 5000.0, 10000.0), "counterweight": (5000.0, 10000.0, 20000.0)}
-MESH_MIN, MESH_MAX = 40, 40000
+MESH_TAU_S = {"anchor": (5000.0, 10000.0, 20000.0), "counterweight": (5000.0, 10000.0, 20000.0)}
+MESH_MIN, MESH_MAX = 40, 20000  # the largest mesh keeps the study within minutes
 TOLERANCE = 0.02  # converged: the finest mesh within 2 % of the extrapolated limit
 
 
@@ -53,9 +53,11 @@ def growth_of(built, site: str, gain: float, delay_s: float, servo_ideal: bool, 
 
 
 def meshes(site: str, delay_s: float) -> list[int]:
-    """The refined meshes of ``site`` at ``delay_s`` (:data:`MESH_TAU_S`, within MESH_MIN .. MESH_MAX)."""
-    out = sorted({int(min(MESH_MAX, max(MESH_MIN, round(m / delay_s)))) for m in MESH_TAU_S[site]})
-    return out
+    """Three meshes of ``site`` at ``delay_s``, each twice the one before: the finest
+    max(4 MESH_MIN, :data:`MESH_TAU_S` / tau), at most MESH_MAX (where the cap binds, the band is not resolved
+    and the study says so)."""
+    finest = int(min(MESH_MAX, max(4 * MESH_MIN, round(MESH_TAU_S[site][-1] / delay_s))))
+    return [finest // 4, finest // 2, finest]
 
 
 def extrapolate(values) -> tuple[float, float]:
@@ -68,7 +70,7 @@ def extrapolate(values) -> tuple[float, float]:
     if d1 == 0 or d2 / d1 <= 0 or d2 / d1 >= 1:
         return float(v[-1]), math.nan
     ratio = d1 / d2
-    return float(v[-1] - d2 / (ratio - 1.0)), float(np.log2(ratio))
+    return float(v[-1] + d2 / (ratio - 1.0)), float(np.log2(ratio))
 
 
 def delay_table(overrides, delays=DELAYS_S, sites=actuator.SITES, gains=None) -> pd.DataFrame:

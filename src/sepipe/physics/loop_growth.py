@@ -11,7 +11,7 @@ import numpy as np
 
 from . import loop_modes, reflection
 
-SPREAD = (0.8, 0.9, 1.0, 1.1, 1.25)  # targets, as multiples of the predicted frequency of fastest growth
+SPREAD = (0.85, 1.0, 1.15)  # targets, as multiples of the predicted frequency of fastest growth
 
 
 @dataclass(frozen=True)
@@ -30,7 +30,7 @@ class Growth:
 
 
 def largest_growth(lp: loop_modes.Loop, p, site: str, gain: float, delay_s: float, filter_s: float = 0.0,
-                   spread=SPREAD, k: int = 12) -> Growth:
+                   spread=SPREAD, k: int = 8, stages: int = 4) -> Growth:
     """Largest Re(lambda) of the loop ``lp`` (of the ``site`` actuator of ``p`` at ``gain``, sensor delay
     ``delay_s``): complete for a state of up to :data:`sepipe.physics.loop_modes.DENSE_MAX`, else near the
     targets ``spread`` x the predicted omega of (AC21), shifted by its growth rate."""
@@ -38,7 +38,7 @@ def largest_growth(lp: loop_modes.Loop, p, site: str, gain: float, delay_s: floa
         lam = loop_modes.eigenvalues(lp)
         best = lam[np.argmax(lam.real)]
         return Growth(complex(best), True, np.array([abs(best.imag)]), np.array([best.real]))
-    pr = reflection.predict(p, site, gain, delay_s, filter_s=filter_s, servo_lag_s=lp.servo_lag_s)
+    pr = reflection.predict(p, site, gain, delay_s, filter_s=filter_s, servo_lag_s=lp.servo_lag_s, stages=stages)
     omegas = pr.omega * np.asarray(spread, dtype=float)
     best, per = loop_modes.max_growth(lp, omegas, sigma=max(pr.growth_rate, 1e-7), k=k)
     return Growth(best, False, omegas, per)

@@ -223,7 +223,7 @@ def eigenvalues_near(lp: Loop, target: complex, k: int = 12) -> np.ndarray:
     inv = BorderedSolve(lp, target)
     E = lp.E.astype(complex)
     op = spla.LinearOperator(lp.A.shape, matvec=lambda x: inv.solve(E @ x), dtype=complex)
-    nu = spla.eigs(op, k=min(k, lp.A.shape[0] - 2), which="LM", return_eigenvectors=False, tol=1e-12)
+    nu = spla.eigs(op, k=min(k, lp.A.shape[0] - 2), which="LM", return_eigenvectors=False, tol=1e-10)
     lam = target + 1.0 / nu
     return lam[np.argsort(np.abs(lam - target))]
 

@@ -45,7 +45,7 @@ def feedback(cfg: DictConfig, gain: float | None = None) -> actuator.Feedback:
     g = gain if c.gain is None else float(c.gain)
     return actuator.Feedback(ControlLaw(c.law).value, 1.0 if g is None else float(g),
                              centering_s=c.centering_h * HOUR, max_stroke_m=c.max_stroke_km * KM,
-                             max_rate_m_s=c.max_rate_m_s, delay_s=c.delay_s)
+                             max_rate_m_s=c.max_rate_m_s, delay_s=c.delay_s, stages=int(c.sensor_stages))
 
 
 def build_system(cfg: DictConfig, model, q_ref) -> tuple[actuator.ActuatorSystem, bool]:

@@ -44,14 +44,15 @@ def closed_loop_modes(cfg: DictConfig, build_model) -> xr.Dataset:
     q = solve_equilibrium(model).q
     p, c = model.params, cfg.control
     Z = actuator.impedance(p, 0.0 if site == "anchor" else p.L0)
-    lp = loop_modes.loop(model, q, site, Z, gain, delay_s=c.delay_s, centering_s=c.centering_h * HOUR)
+    lp = loop_modes.loop(model, q, site, Z, gain, delay_s=c.delay_s, stages=int(c.sensor_stages),
+                         centering_s=c.centering_h * HOUR)
     n_out = int(cfg.model.n_linear_modes)
     if lp.A.shape[0] <= loop_modes.DENSE_MAX:
         lam = loop_modes.eigenvalues(lp)
     else:
         lam = loop_modes.upper_half(loop_modes.eigenvalues_near(lp, 1e-9j, k=2 * n_out + 4))
     lam = lam[np.argsort(np.abs(lam))][:n_out]
-    worst = loop_growth.largest_growth(lp, p, site, gain, c.delay_s)
+    worst = loop_growth.largest_growth(lp, p, site, gain, c.delay_s, stages=int(c.sensor_stages))
     im = np.abs(lam.imag)
     period = np.where(im > 0, 2 * np.pi / np.where(im > 0, im, 1.0), np.inf) / HOUR
     k = np.arange(1, lam.size + 1)

@@ -166,6 +166,9 @@ class ControlConfig:
     max_stroke_km: float = 100.0  # travel the actuator has, +- from rest (enforced: the command ramps to 0, AC11)
     max_rate_m_s: float = 20.0  # winch speed it has (enforced: the command is clipped, AC11)
     delay_s: float = 0.0  # mean sensor delay (s), 0 .. 3600: four first-order lags of delay/4 (AC10)
+    # first-order lags that make up the sensor's delay, 1 .. 64 (AC10): 4 stands for a transport delay; 1 is a
+    # sensor whose only dynamics is one low-pass of time constant delay_s, which keeps the loop passive (AC24)
+    sensor_stages: int = 4
     centering_h: float = 24.0  # time constant of the slow return to the rest position
 
 

@@ -184,6 +184,7 @@ def validate_control(cfg: DictConfig, linear: bool = False) -> None:
     _check("control.max_stroke_km", c.max_stroke_km, 0.0, 1.0e4, lo_open=True)
     _check("control.max_rate_m_s", c.max_rate_m_s, 0.0, 1.0e4, lo_open=True)
     _check("control.delay_s", c.delay_s, 0.0, 3600.0)
+    _check("control.sensor_stages", c.sensor_stages, 1, 64)
     _check("control.centering_h", c.centering_h, 0.0, 1.0e5, lo_open=True)
     if cfg.sim.solver != "DOP853":
         raise ValueError(f"sim.solver: a controlled run integrates with DOP853 (got {cfg.sim.solver})")
