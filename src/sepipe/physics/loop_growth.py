@@ -33,11 +33,15 @@ def largest_growth(lp: loop_modes.Loop, p, site: str, gain: float, delay_s: floa
                    spread=SPREAD, k: int = 8, stages: int = 4) -> Growth:
     """Largest Re(lambda) of the loop ``lp`` (of the ``site`` actuator of ``p`` at ``gain``, sensor delay
     ``delay_s``): complete for a state of up to :data:`sepipe.physics.loop_modes.DENSE_MAX`, else near the
-    targets ``spread`` x the predicted omega of (AC21), shifted by its growth rate."""
-    if lp.A.shape[0] <= loop_modes.DENSE_MAX or delay_s <= 0:
+    targets ``spread`` x the predicted omega of (AC21), shifted by its growth rate (without a delay: near 0)."""
+    if lp.A.shape[0] <= loop_modes.DENSE_MAX:
         lam = loop_modes.eigenvalues(lp)
         best = lam[np.argmax(lam.real)]
         return Growth(complex(best), True, np.array([abs(best.imag)]), np.array([best.real]))
+    if delay_s <= 0 and filter_s <= 0:  # the ideal dashpot is passive (AC4): the longest modes are the slowest
+        lam = loop_modes.eigenvalues_near(lp, 1e-9j, k)
+        best = lam[np.argmax(lam.real)]
+        return Growth(complex(best), False, np.array([0.0]), np.array([best.real]))
     pr = reflection.predict(p, site, gain, delay_s, filter_s=filter_s, servo_lag_s=lp.servo_lag_s, stages=stages)
     omegas = pr.omega * np.asarray(spread, dtype=float)
     best, per = loop_modes.max_growth(lp, omegas, sigma=max(pr.growth_rate, 1e-7), k=k)

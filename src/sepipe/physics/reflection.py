@@ -1,6 +1,5 @@
 """Continuum prediction of the delayed tension loop's growth (docs/derivation.md, 10, eqs. AC18-AC21): a wave
-that bounces between the actuator and the station, reflected by the actuator with r(omega) and by the station
-with R_s(omega), grows per round trip by |r R_s|.
+that bounces between the actuator and the far end of its segment grows per round trip by |r|.
 
 Along the unstretched coordinate S the linearised ribbon is gamma A u_tt = (E A u_S)_S + O(Omega^2, mu / r^3)
 terms, so waves travel at c = sqrt(E / gamma) and carry tension T = -+ Z v with Z = A sqrt(E gamma) (the
@@ -12,17 +11,21 @@ the servo lag t_s = m_res / C of a discretization (0 in the continuum). Then (AC
 
 for the anchor (velocity out of the ribbon's foot) and for the counterweight's winch, where the counterweight's
 own mobility adds g L -> g L + Z_L / (i omega m_c) (the ribbon's end moves by the counterweight's motion minus
-the paid-out tether). The station, a mass M between two ribbons of impedance Z_m, reflects (AC19)
+the paid-out tether). The far end of the segment (the station with the rest of the ribbon behind it) is
+lossless, so it reflects with |R| = 1 and a phase phi(omega) (AC19): the station's mass alone would pass part
+of the wave on, but the ribbon beyond returns it. A mode near omega then grows at (AC20)
 
-    R_s(omega) = -i omega M / (2 Z_m + i omega M).
+    sigma(omega) = ln |r(omega)| / (T_rt + d phi / d omega),   T_rt = 2 L_seg / c,
 
-A mode at omega of the segment between the actuator and the station (round trip T_rt = 2 L_seg / c) grows at
-(AC20)
+largest where the far end stores the least energy (d phi / d omega -> 0, a station held still by the ribbon
+beyond it, which some mode of the dense spectrum always comes close to at high frequency):
 
-    sigma(omega) = ln |r(omega) R_s(omega)| / T_rt,     sigma_max = max over omega.                       (AC21)
+    sigma_max = max over omega of ln |r(omega)| / T_rt.                                                    (AC21)
 
 With only the sensor (F = 1, t_s = 0) |r| depends on omega tau alone, so sigma_max is independent of tau while
-the band 1.66 < omega tau < 9.66 (k = 4) moves to higher frequency as 1 / tau. SI units, 1/s.
+the band 1.66 < omega tau < 9.66 (k = 4) moves to higher frequency as 1 / tau. At long delays (band periods of
+tens of minutes) the far end's group delay no longer vanishes and the discrete modes grow more slowly than
+(AC21). SI units, 1/s.
 """
 from __future__ import annotations
 
@@ -60,13 +63,6 @@ def actuator_reflection(omega, gain: float, delay_s: float, **kw):
     return (gl - 1.0) / (gl + 1.0)
 
 
-def station_reflection(omega, p):
-    """R_s(omega) of (AC19) for the station of ``p`` (a :class:`~sepipe.physics.params.Params`)."""
-    Zm = design.area(p, p.L01) * np.sqrt(p.E * p.gamma)
-    iwm = 1j * np.asarray(omega, dtype=float) * p.m_s
-    return -iwm / (2.0 * Zm + iwm)
-
-
 def predict(p, site: str, gain: float, delay_s: float, omegas=None, **kw) -> Prediction:
     """sigma_max of (AC21) for the ``site`` actuator of ``p`` at ``gain`` and sensor delay ``delay_s`` (s > 0),
     searched over ``omegas`` (rad/s; default 4000 points log-spaced over 0.05 .. 50 / tau)."""
@@ -85,6 +81,6 @@ def predict(p, site: str, gain: float, delay_s: float, omegas=None, **kw) -> Pre
         raise ValueError(f"site: anchor or counterweight (got {site!r})")
     r = (gl - 1.0) / (gl + 1.0)
     t_rt = 2.0 * seg / c
-    sig = (np.log(np.abs(r)) + np.log(np.abs(station_reflection(om, p)))) / t_rt
+    sig = np.log(np.abs(r)) / t_rt
     i = int(np.argmax(sig))
     return Prediction(growth_rate=float(sig[i]), omega=float(om[i]), r_abs=float(abs(r[i])), round_trip_s=t_rt)
