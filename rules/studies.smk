@@ -7,6 +7,9 @@ TRANSIT_METRICS = metrics_of(TRANSIT_RUNS)
 CONTROL_METRICS = metrics_of(CONTROL_RUNS)
 TRANSIT_FIGURES = {name: f"figures/studies/transit_{name}.png" for name in ("timeline", "amplitude", "stress")}
 CONTROL_FIGURES = {name: f"figures/studies/control_{name}.png" for name in ("damping", "controlled")}
+CONTROL_DELAY_TABLES = {name: f"data/studies/control_delay_{name}.csv"
+                        for name in ("converged", "resolution", "first", "margins")}
+CONTROL_DELAY_FIGURES = {name: f"figures/studies/control_{name}.png" for name in ("delay", "tradeoff")}
 PLANAR_METRICS = metrics_of(PLANAR_RUNS)
 PLANAR_FIGURES = {name: f"figures/studies/planar_{name}.png" for name in ("libration", "residual", "periods")}
 
@@ -42,6 +45,38 @@ rule compute_control_locus:
         overrides=[f"constants={CONTROL['preset']}", f"case={CONTROL_CASES[0]}", *OVERRIDES, *CONTROL["overrides"]],
     script:
         "../workflow/scripts/compute_control_locus.py"
+
+
+rule compute_control_delay:
+    input:
+        CONF,
+        f"conf/constants/{CONTROL['preset']}.yaml",
+        f"conf/case/{CONTROL_CASES[0]}.yaml",
+        code=SIM_CODE + ANALYSIS_CODE,
+    output:
+        **{name: report_study(path, f"control ({CONTROL['preset']} preset)", f"sensor delay, {name}")
+           for name, path in CONTROL_DELAY_TABLES.items()},
+    log:
+        "logs/compute_control_delay.log",
+    params:
+        settings=ANALYSIS["control_delay"],  # workflow/pipeline.yaml: delays, mesh cap, resolutions
+        overrides=[f"constants={CONTROL['preset']}", f"case={CONTROL_CASES[0]}", *OVERRIDES, *CONTROL["overrides"]],
+    script:
+        "../workflow/scripts/compute_control_delay.py"
+
+
+rule plot_control_delay:
+    input:
+        converged=rules.compute_control_delay.output.converged,
+        first=rules.compute_control_delay.output.first,
+        code=RENDERING_CODE,
+    output:
+        **{name: report_study(path, f"control ({CONTROL['preset']} preset)", name)
+           for name, path in CONTROL_DELAY_FIGURES.items()},
+    log:
+        "logs/plot_control_delay.log",
+    script:
+        "../workflow/scripts/plot_control_delay.py"
 
 
 rule plot_control:
@@ -101,6 +136,8 @@ rule make_studies_report:
         best=rules.compute_control_locus.output.best,
         delay=rules.compute_control_locus.output.delay,
         **CONTROL_FIGURES,
+        **{f"delay_{name}": path for name, path in CONTROL_DELAY_TABLES.items()},
+        **CONTROL_DELAY_FIGURES,
         planar_metrics=PLANAR_METRICS,
         planar_modes=rules.compute_planar_modes.output.convergence,
         planar_period_table=rules.compute_planar_modes.output.periods,

@@ -42,3 +42,8 @@ studies:
 analysis:
   convergence:
     fem_modes_elements: [100, 200]
+  control_delay:  # two long delays on coarse meshes (dense spectra)
+    delays_s: [300.0, 1000.0]
+    mesh_max: 160
+    fem_elements: [40, 80]
+    n_modes: [8, 12]

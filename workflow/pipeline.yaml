@@ -42,3 +42,12 @@ analysis:
     # 17 % off at 2000 km), consistent preset (q = 0 exact equilibrium)
     preset: consistent
     n_elements: 500
+  control_delay:
+    # issue 27: the largest closed-loop growth against the sensor delay on three halved FEM meshes per delay
+    # (the finest 20000 s / tau elements per segment, at most mesh_max) beside the continuum prediction; the
+    # growth against the resolution at 10 s (FEM fem_elements; assumed modes, sine basis, n_modes, and
+    # legendre_log N = 12, 24, 48)
+    delays_s: [0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0]
+    mesh_max: 20000
+    fem_elements: [500, 1000, 2000, 4000]
+    n_modes: [24, 48, 96, 150]

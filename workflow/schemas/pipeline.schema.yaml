@@ -71,6 +71,33 @@ properties:
             type: integer
             minimum: 2
             default: 500
+      control_delay:
+        description: the delayed tension loop converged in the resolution (issue 27, rule compute_control_delay)
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          delays_s:
+            description: sensor delays (s) of the converged growth table
+            type: array
+            items: {type: number, exclusiveMinimum: 0}
+            minItems: 1
+            default: [0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0]
+          mesh_max:
+            description: the finest FEM mesh (elements per segment) of the delay table
+            type: integer
+            minimum: 8
+            default: 20000
+          fem_elements:
+            description: FEM meshes of the growth-against-resolution table at 10 s
+            type: array
+            items: {type: integer, minimum: 2}
+            default: [500, 1000, 2000, 4000]
+          n_modes:
+            description: assumed-modes N (sine basis) of the growth-against-resolution table at 10 s
+            type: array
+            items: {type: integer, minimum: 1}
+            default: [24, 48, 96, 150]
   studies:
     description: sepipe's studies beyond the thesis, each run under one preset (report/STUDIES.md)
     type: object

@@ -22,7 +22,7 @@ DELAYS_S = (0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0)
 # resolves it when its elements are a fixed fraction of c tau; the counterweight's loop (g = 1.85) needs finer
 MESH_TAU_S = {"anchor": (5000.0, 10000.0, 20000.0), "counterweight": (5000.0, 10000.0, 20000.0)}
 MESH_MIN, MESH_MAX = 40, 20000  # the largest mesh keeps the study within minutes
-TOLERANCE = 0.02  # converged: the finest mesh within 2 % of the extrapolated limit
+TOLERANCE = 0.02  # converged: the three meshes converge monotonically and the finest is within 2 % of the limit
 
 
 def _built(overrides, extra=()):
@@ -52,11 +52,11 @@ def growth_of(built, site: str, gain: float, delay_s: float, servo_ideal: bool, 
             "servo_lag_s": lp.servo_lag_s, "states": lp.A.shape[0], "complete": int(g.complete)}
 
 
-def meshes(site: str, delay_s: float) -> list[int]:
+def meshes(site: str, delay_s: float, mesh_max: int = MESH_MAX) -> list[int]:
     """Three meshes of ``site`` at ``delay_s``, each twice the one before: the finest
     max(4 MESH_MIN, :data:`MESH_TAU_S` / tau), at most MESH_MAX (where the cap binds, the band is not resolved
     and the study says so)."""
-    finest = int(min(MESH_MAX, max(4 * MESH_MIN, round(MESH_TAU_S[site][-1] / delay_s))))
+    finest = int(min(mesh_max, max(4 * MESH_MIN, round(MESH_TAU_S[site][-1] / delay_s))))
     return [finest // 4, finest // 2, finest]
 
 
@@ -73,7 +73,7 @@ def extrapolate(values) -> tuple[float, float]:
     return float(v[-1] + d2 / (ratio - 1.0)), float(np.log2(ratio))
 
 
-def delay_table(overrides, delays=DELAYS_S, sites=actuator.SITES, gains=None) -> pd.DataFrame:
+def delay_table(overrides, delays=DELAYS_S, sites=actuator.SITES, gains=None, mesh_max: int = MESH_MAX) -> pd.DataFrame:
     """Rows (actuator, delay_s, gain, n_elements, servo, max_growth_per_h, growth_period_min, servo_lag_s,
     predicted_per_h, predicted_period_min, limit_per_h, order, converged): the FEM meshes of :func:`meshes`
     with the ideal servo (AC22), their Richardson limit and the continuum prediction (AC21)."""
@@ -81,7 +81,7 @@ def delay_table(overrides, delays=DELAYS_S, sites=actuator.SITES, gains=None) ->
     rows = []
     for site in sites:
         for d in delays:
-            ns = meshes(site, d)
+            ns = meshes(site, d, mesh_max)
             got = [growth_of(_built(overrides, ["model.method=fem", f"model.n_elements={n}"]), site, gains[site],
                              d, servo_ideal=True) for n in ns]
             limit, order = extrapolate([g["max_growth_per_h"] for g in got])
@@ -92,7 +92,8 @@ def delay_table(overrides, delays=DELAYS_S, sites=actuator.SITES, gains=None) ->
                              **g, "predicted_per_h": pr.growth_rate * HOUR,
                              "predicted_period_min": 2 * np.pi / pr.omega / 60.0, "limit_per_h": limit,
                              "order": order,
-                             "converged": int(abs(got[-1]["max_growth_per_h"] - limit) <= TOLERANCE * abs(limit))})
+                             "converged": int(math.isfinite(order) and
+                                              abs(got[-1]["max_growth_per_h"] - limit) <= TOLERANCE * abs(limit))})
     return pd.DataFrame(rows)
 
 
@@ -116,4 +117,44 @@ def resolution_table(overrides, delay_s: float = RESOLUTION_DELAY_S, sites=actua
             for site in sites:
                 rows.append({"actuator": site, "method": method, "basis": basis or "hat", "resolution": n,
                              "gain": gains[site], **growth_of(built, site, gains[site], delay_s, servo_ideal=False)})
+    return pd.DataFrame(rows)
+
+
+FIRST_DELAYS_S = (0.0, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0)
+NEAR = (0.7, 1.5)  # the first mode's neighbourhood: |lambda| within these multiples of the ideal sensor's
+
+
+def first_mode_table(overrides, delays=FIRST_DELAYS_S, sites=actuator.SITES, gains=None, resolutions=(8, 12),
+                     stages=(4, 1)) -> pd.DataFrame:
+    """The first mode against the delay on the dense model (rows actuator, delay_s, n_modes, stages, servo,
+    decay_rate_per_h, damping, period_h, max_growth_per_h): the slowest-decaying root with |lambda| within
+    :data:`NEAR` of the ideal sensor's first mode, with the runs' lagging servo and with the ideal one (AC22),
+    for a sensor of 4 lags (a transport delay) and of 1 (AC24). ``max_growth_per_h``: the dense model's
+    fastest mode (not converged for 4 lags; see :func:`delay_table`)."""
+    gains = optimal_gains(overrides, sites) if gains is None else gains
+    rows = []
+    for n in resolutions:
+        cfg, model, q = _built(overrides, [f"model.n_modes={n}"])
+        tc = cfg.control.centering_h * HOUR
+        for site in sites:
+            Z = actuator.impedance(model.params, 0.0 if site == "anchor" else model.params.L0)
+            ideal = loop_modes.eigenvalues(loop_modes.loop(model, q, site, Z, gains[site], centering_s=tc))
+            lam0 = ideal[np.abs(ideal) > 5.0 / tc]  # without the centering root, |lambda| ~ 1 / t_c
+            ref = abs(lam0[np.argmin(np.abs(lam0))])  # the first mode
+            for k in stages:
+                for d in delays:
+                    for servo in ("lagged", "ideal"):
+                        if servo == "ideal" and d == 0:
+                            continue
+                        lam = loop_modes.eigenvalues(loop_modes.loop(
+                            model, q, site, Z, gains[site], delay_s=d, stages=k, centering_s=tc,
+                            servo_ideal=servo == "ideal"))
+                        near = lam[(np.abs(lam) > NEAR[0] * ref) & (np.abs(lam) < NEAR[1] * ref)]
+                        first = near[np.argmax(near.real)]
+                        im = abs(first.imag)
+                        rows.append({"actuator": site, "delay_s": d, "n_modes": n, "stages": k, "servo": servo,
+                                     "gain": gains[site], "decay_rate_per_h": -first.real * HOUR,
+                                     "damping": -first.real / abs(first),
+                                     "period_h": 2 * np.pi / im / HOUR if im > 1e-12 else math.inf,
+                                     "max_growth_per_h": lam.real.max() * HOUR})
     return pd.DataFrame(rows)

@@ -1,0 +1,26 @@
+"""Snakemake rule compute_control_delay: the delayed tension loop converged in the resolution (issue 27): the
+largest growth rate against the sensor delay on refined FEM meshes beside the continuum prediction, the same
+number against N and n_elements at 10 s, the first mode against the delay (lagging and ideal servo, 4 lags and
+1), and the margins against a wrong static compensation or tension gain (sepipe.analysis.delay_study,
+sepipe.analysis.control_margins), each actuator at its ideal-sensor optimal gain."""
+import logging
+
+from sepipe.analysis import control_margins, delay_study
+from sepipe.pipeline.files import atomic_output
+
+sm = snakemake  # noqa: F821  (injected by Snakemake)
+logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)
+overrides = list(sm.params.overrides)
+settings = dict(sm.params.settings)
+gains = delay_study.optimal_gains(overrides)
+resolutions = {("assumed_modes", "legendre_log"): (12, 24, 48),
+               ("assumed_modes", "sine"): tuple(settings["n_modes"]), ("fem", ""): tuple(settings["fem_elements"])}
+tables = {"converged": delay_study.delay_table(overrides, delays=tuple(settings["delays_s"]), gains=gains,
+                                               mesh_max=int(settings["mesh_max"])),
+          "resolution": delay_study.resolution_table(overrides, gains=gains, resolutions=resolutions),
+          "first": delay_study.first_mode_table(overrides, gains=gains),
+          "margins": control_margins.margin_table(overrides, gains)}
+for name, table in tables.items():
+    with atomic_output(getattr(sm.output, name)) as tmp:
+        table.to_csv(tmp, index=False)
+logging.info("gains %s; rows %s", gains, {k: len(v) for k, v in tables.items()})
