@@ -9,7 +9,7 @@ TRANSIT_FIGURES = {name: f"figures/studies/transit_{name}.png" for name in ("tim
 CONTROL_FIGURES = {name: f"figures/studies/control_{name}.png" for name in ("damping", "controlled")}
 CONTROL_DELAY_TABLES = {name: f"data/studies/control_delay_{name}.csv"
                         for name in ("converged", "resolution", "first", "margins")}
-CONTROL_DELAY_FIGURES = {name: f"figures/studies/control_{name}.png" for name in ("delay", "tradeoff")}
+CONTROL_DELAY_FIGURES = {name: f"figures/studies/control_{name}.png" for name in ("delay_growth", "delay_tradeoff")}
 PLANAR_METRICS = metrics_of(PLANAR_RUNS)
 PLANAR_FIGURES = {name: f"figures/studies/planar_{name}.png" for name in ("libration", "residual", "periods")}
 
