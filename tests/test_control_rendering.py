@@ -283,10 +283,15 @@ def test_verdict_follows_the_numbers():
     assert "e-folding time of 5.44 h at g*" in out and "stays below 1 km after 18.3 to 30.0 h" in out
     assert "This takes up to 83.5 km of stroke (anchor_cw-0.909)" in out
     assert "At the other gains it settles more slowly: g = 0.05 (anchor_gain_0.05)" in out
-    assert ("with less stroke (21.6 km against 41.4 km), a lower peak rate (13.8 against 14.7 m/s) and less peak "
+    assert ("needs less stroke (21.6 km against 41.4 km), a lower peak rate (13.8 against 14.7 m/s) and less peak "
             "power (887 against 945 kW)") in out
-    assert ("So both halves of Edwards' claim hold in this model: the anchor and the counterweight each eliminate "
-            "the oscillation, the anchor 2.4 times faster than the counterweight after the same start.") in out
+    # issue 27: the settling ratio beside the e-folding ratio (5.44 / 0.83) and the 72 h residuals
+    assert "while its first mode e-folds 6.6 times faster (0.83 h against 5.44 h)" in out
+    assert "At 72 h the " in out and " times less (" in out
+    assert ("So, with an ideal sensor, both halves of Edwards' claim hold in this model: the anchor and the "
+            "counterweight each eliminate the oscillation, the anchor 2.4 times faster than the counterweight after "
+            "the same start.") in out
+    assert "only takes energy out of the ribbon" not in out and "static tension times the net payout" in out
     # the counterweight only damps it, then fails: the claim is worded per actuator
     damped = _set(cat, "counterweight", amplitude_72h_km=3.3)  # 10 % of the free run's
     out = text(damped)

@@ -5,7 +5,9 @@ Inputs: ``metrics`` (the per-case run tables of the transit cases) and the figur
 opened from their ``path`` column for the settings the tables do not carry,
 :func:`sepipe.rendering.control_figures.with_run_settings`), ``locus``, ``best`` and ``delay`` (rule
 compute_control_locus: the closed-loop branches of each actuator, one row per actuator with its optimal gain,
-and the sensor-delay table) and the figures of rule plot_control (``damping``, ``controlled``); ``planar_metrics``, ``planar_modes``,
+and the sensor-delay table) and the figures of rule plot_control (``damping``, ``controlled``); ``delay_converged``,
+``delay_resolution``, ``delay_first``, ``delay_margins`` (rule compute_control_delay) and the figures
+``delay_growth``, ``delay_tradeoff`` (rule plot_control_delay); ``planar_metrics``, ``planar_modes``,
 ``planar_period_table`` and the ``planar_*`` figures (rules compute_planar_modes, plot_planar). Figures are
 linked relative to the report's folder; the control section follows the transit section
 (``studies_report(..., extra_sections=...)``). The report is written atomically: an interrupted rule leaves the
@@ -23,11 +25,13 @@ from sepipe.rendering.report.planar import planar_markdown
 from sepipe.rendering.report.transit import studies_report
 
 
-def control_section(control_metrics, locus, best, delay, figures: dict) -> str:
-    """The control section from the rule's inputs (paths); ``figures``: name -> path relative to the report."""
+def control_section(control_metrics, locus, best, delay, figures: dict, converged: dict | None = None) -> str:
+    """The control section from the rule's inputs (paths); ``figures``: name -> path relative to the report;
+    ``converged``: name -> path of the converged delay tables (rule compute_control_delay)."""
     control = with_run_settings(read_tables(control_metrics))
+    tables = {name: read_table(path, f"delay table {name}") for name, path in (converged or {}).items()}
     return control_markdown(control, read_table(locus, "locus"), read_table(best, "optimal gains"), figures,
-                            delay=read_table(delay, "sensor-delay table"))
+                            delay=read_table(delay, "sensor-delay table"), converged=tables or None)
 
 
 def relative(inputs, names, out: Path) -> dict:
@@ -39,9 +43,10 @@ def main(sm) -> None:
     out = Path(sm.output.report)
     cat = read_tables(sm.input.metrics)
     figures = relative(sm.input, ("timeline", "amplitude", "stress"), out)
-    control_figures = relative(sm.input, ("damping", "controlled"), out)
+    control_figures = relative(sm.input, ("damping", "controlled", "delay_growth", "delay_tradeoff"), out)
+    converged = {name: getattr(sm.input, f"delay_{name}") for name in ("converged", "resolution", "first", "margins")}
     section = control_section(sm.input.control_metrics, sm.input.locus, sm.input.best, sm.input.delay,
-                              control_figures)
+                              control_figures, converged)
     planar_figures = {name: Path(os.path.relpath(getattr(sm.input, f"planar_{name}"), out.parent)).as_posix()
                       for name in ("libration", "residual", "periods")}
     planar = planar_markdown(read_tables(sm.input.planar_metrics), read_table(sm.input.planar_modes, "modes"),
