@@ -30,12 +30,12 @@ from ...analysis.control_metrics import SETTLED_KM
 from ...physics.actuator import SENSOR_STAGES, STROKE_ZONE
 from ..markdown import fmt
 from .control_locus import (BARELY, CRITICAL, DELAY, LOCUS, MOVED, RESOLUTION,  # noqa: F401
-                            _at, _delay, _duration, _locus, _locus_of, _tau)
+                            _delay, _duration, _locus, _tau)
 from .control_runs import (ACTUATORS, CASES, GAIN_TOLERANCE, HEAD, METRICS, RECORD, RUN_SETTINGS,  # noqa: F401
                            SAME, SETTINGS, T, TWIN_KEYS, _close, _counterweight, _energy, _exceeded, _num, _offset,
                            _order, _records, _rows, _settled, best_rows, default_settings, nominal,
                            reference_settings)
-from .control_delay import delay_markdown
+from .control_delay import converged_caveat, delay_markdown, slowest_mode
 from .control_transit import transit_section
 from .prose import fill, join
 
@@ -160,20 +160,6 @@ def _word(a: float, b: float, smaller: str, larger: str) -> str:
     return fill(T, "equal") if _close(a, b) else fill(T, smaller if a < b else larger)
 
 
-def _slowest(locus, name: str, best) -> dict | None:
-    """The slowest-decaying of the locus' modes at the optimal gain, if it is not mode 1: mode, its and mode 1's
-    decay rates (1/h)."""
-    if best is None or locus is None:
-        return None
-    rows = [(_at(_locus_of(locus, name), m, best["best_gain"]), m) for m in (1, 2, 3)]
-    rows = [(r, m) for r, m in rows if r is not None]
-    if len(rows) < 2:
-        return None
-    r, m = min(rows, key=lambda x: x[0]["decay_rate_per_h"])
-    return None if m == 1 else {"name": name, "mode": m, "rate": r["decay_rate_per_h"],
-                                "first": rows[0][0]["decay_rate_per_h"]}
-
-
 def _compare(recs: pd.DataFrame, bests: dict, locus=None) -> tuple[str, dict]:
     """The two actuators' optimal runs after the same start (control_offset): the paragraph, and ``fast``,
     ``slow``, ``factor`` (of the settling times) if one settles faster."""
@@ -190,7 +176,7 @@ def _compare(recs: pd.DataFrame, bests: dict, locus=None) -> tuple[str, dict]:
         return fill(T, "verdict.compare.same", offset_km=offset_km, t=f["time_below_1km_h"]), {}
     tau = {a: _tau(bests[a]["decay_rate_per_h"]) if a in bests else math.nan for a in (fast, slow)}
     factor = w["time_below_1km_h"] / f["time_below_1km_h"]
-    slowest = _slowest(locus, fast, bests.get(fast))
+    slowest = slowest_mode(locus, fast, bests.get(fast))
     a72 = {a: first[a]["amplitude_72h_km"] for a in (fast, slow)}
     less = min(a72, key=a72.get)
     return fill(T, "verdict.compare", offset_km=offset_km, fast=fast, slow=slow,
@@ -223,35 +209,6 @@ def _delay_caveat(delay, duration_h: float) -> str:
     return fill(T, "verdict.delay.none", delay=d["delay_s"].max()) if len(d) else ""
 
 
-def _converged_caveat(converged: dict | None) -> str:
-    """The verdict's caveat from the converged delay tables (:mod:`.control_delay`), or '' without them."""
-    if not converged or any(converged.get(k) is None or converged[k].empty for k in ("converged", "first", "margins")):
-        return ""
-    c = converged["converged"]
-    c = c[c["converged"] > 0] if "converged" in c else c
-    rates = []
-    for site, g in c.groupby("actuator", sort=False):
-        lo, hi = g["limit_per_h"].min(), g["limit_per_h"].max()
-        efold = 60.0 / hi
-        rates.append({"name": site, "efold": f"{efold:.0f} min ({lo:.3g} to {hi:.3g} 1/h over "
-                                              f"{g['delay_s'].min():g} to {g['delay_s'].max():g} s)"})
-    f = converged["first"]
-    n = f["n_modes"].max()
-    f = f[(f["n_modes"] == n)]
-    keep = []
-    for site, g in f.groupby("actuator", sort=False):
-        base = g[g["delay_s"] == 0]["decay_rate_per_h"]
-        one = g[(g["stages"] == 1) & (g["servo"] == "ideal") & np.isclose(g["delay_s"], 100.0)]["decay_rate_per_h"]
-        if len(base) and len(one):
-            keep.append(f"the {site}'s first mode decays at {100 * one.iloc[0] / base.iloc[0]:.0f} % of its "
-                        f"ideal-sensor rate at 100 s")
-    m = converged["margins"]
-    m = m[(m["n_modes"] == m["n_modes"].max()) & (m["error"] == "kb_error") & (m["sign"] < 0)]
-    margins = " and ".join(f"{100 * r['margin']:.1f} % ({r['actuator']})" for _, r in m.iterrows())
-    return fill(T, "verdict.delay.converged", rates=join(T, "verdict.delay.rate", rates, sep="; "),
-                keep=", ".join(keep) or "—", margins=margins or "—")
-
-
 def _verdict(recs: pd.DataFrame, bests: dict, delay, locus=None, converged: dict | None = None) -> list[str]:
     names = sorted(set(ACTUATORS) | set(recs["actuator"]), key=lambda a: (_order(a), a))
     keys, parts = {}, []
@@ -261,7 +218,7 @@ def _verdict(recs: pd.DataFrame, bests: dict, delay, locus=None, converged: dict
     compare, fastest = _compare(recs, bests, locus)
     if compare:
         parts.append(compare)
-    caveat = _converged_caveat(converged) or _delay_caveat(delay, _duration(recs))
+    caveat = converged_caveat(converged) or _delay_caveat(delay, _duration(recs))
     key = next(iter(set(keys.values()))) if len(set(keys.values())) == 1 else None
     if key is not None and len(keys) >= 2:
         faster = fill(T, "verdict.claim.faster", **fastest) if fastest and key != "fails" else ""

@@ -12,9 +12,11 @@ import numpy as np
 import pandas as pd
 
 from ..markdown import fmt, md_table
+from .control_locus import _at, _locus_of
 from .prose import fill, join
 
 T = "control_delay"
+CONTROL = "control"  # the verdict's blocks live in templates/control.md
 TABLES = ("converged", "resolution", "first", "margins")
 TOLERANCE_PCT = 2.0
 
@@ -172,3 +174,47 @@ def delay_markdown(tables: dict | None, figures: dict | None = None, predictions
                           path=figures["delay_tradeoff"]))
     parts.append(_margins(m))
     return "\n\n".join(p for p in parts if p)
+
+
+# --- for the verdict (:mod:`.control`) ------------------------------------------------------------------
+def slowest_mode(locus, name: str, best) -> dict | None:
+    """The slowest-decaying of the locus' modes at the optimal gain, if it is not mode 1: mode, its and mode 1's
+    decay rates (1/h)."""
+    if best is None or locus is None:
+        return None
+    rows = [(_at(_locus_of(locus, name), m, best["best_gain"]), m) for m in (1, 2, 3)]
+    rows = [(r, m) for r, m in rows if r is not None]
+    if len(rows) < 2:
+        return None
+    r, m = min(rows, key=lambda x: x[0]["decay_rate_per_h"])
+    return None if m == 1 else {"name": name, "mode": m, "rate": r["decay_rate_per_h"],
+                                "first": rows[0][0]["decay_rate_per_h"]}
+
+
+def converged_caveat(converged: dict | None) -> str:
+    """The verdict's caveat from the converged delay tables (:mod:`.control_delay`), or '' without them."""
+    if not converged or any(converged.get(k) is None or converged[k].empty for k in ("converged", "first", "margins")):
+        return ""
+    c = converged["converged"]
+    c = c[c["converged"] > 0] if "converged" in c else c
+    rates = []
+    for site, g in c.groupby("actuator", sort=False):
+        lo, hi = g["limit_per_h"].min(), g["limit_per_h"].max()
+        efold = 60.0 / hi
+        rates.append({"name": site, "efold": f"{efold:.0f} min ({lo:.3g} to {hi:.3g} 1/h over "
+                                              f"{g['delay_s'].min():g} to {g['delay_s'].max():g} s)"})
+    f = converged["first"]
+    n = f["n_modes"].max()
+    f = f[(f["n_modes"] == n)]
+    keep = []
+    for site, g in f.groupby("actuator", sort=False):
+        base = g[g["delay_s"] == 0]["decay_rate_per_h"]
+        one = g[(g["stages"] == 1) & (g["servo"] == "ideal") & np.isclose(g["delay_s"], 100.0)]["decay_rate_per_h"]
+        if len(base) and len(one):
+            keep.append(f"the {site}'s first mode decays at {100 * one.iloc[0] / base.iloc[0]:.0f} % of its "
+                        f"ideal-sensor rate at 100 s")
+    m = converged["margins"]
+    m = m[(m["n_modes"] == m["n_modes"].max()) & (m["error"] == "kb_error") & (m["sign"] < 0)]
+    margins = " and ".join(f"{100 * r['margin']:.1f} % ({r['actuator']})" for _, r in m.iterrows())
+    return fill(CONTROL, "verdict.delay.converged", rates=join(CONTROL, "verdict.delay.rate", rates, sep="; "),
+                keep=", ".join(keep) or "—", margins=margins or "—")
