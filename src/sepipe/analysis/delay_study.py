@@ -5,6 +5,7 @@ the assumed modes' N and the FEM's n_elements at one delay. Tidy tables, thesis 
 """
 from __future__ import annotations
 
+import logging
 import math
 
 import numpy as np
@@ -85,6 +86,8 @@ def delay_table(overrides, delays=DELAYS_S, sites=actuator.SITES, gains=None, me
             got = [growth_of(_built(overrides, ["model.method=fem", f"model.n_elements={n}"]), site, gains[site],
                              d, servo_ideal=True) for n in ns]
             limit, order = extrapolate([g["max_growth_per_h"] for g in got])
+            logging.getLogger(__name__).info("%s %g s: meshes %s growth %s limit %.5f", site, d, ns,
+                                             [round(g["max_growth_per_h"], 5) for g in got], limit)
             p = _built(overrides, ["model.method=fem", f"model.n_elements={MESH_MIN}"])[1].params
             pr = reflection.predict(p, site, gains[site], d)
             for n, g in zip(ns, got):
@@ -114,6 +117,7 @@ def resolution_table(overrides, delay_s: float = RESOLUTION_DELAY_S, sites=actua
             extra = (["model.method=fem", f"model.n_elements={n}"] if method == "fem"
                      else [f"model.basis={basis}", f"model.n_modes={n}"])
             built = _built(overrides, extra)
+            logging.getLogger(__name__).info("resolution %s %s %d", method, basis, n)
             for site in sites:
                 rows.append({"actuator": site, "method": method, "basis": basis or "hat", "resolution": n,
                              "gain": gains[site], **growth_of(built, site, gains[site], delay_s, servo_ideal=False)})

@@ -31,6 +31,7 @@ import scipy.sparse.linalg as spla
 from .model import Model
 
 DENSE_MAX = 1200  # state size up to which eigenvalues are computed in full
+MAXITER = 300  # Arnoldi restarts near a target (shift-invert converges in a few; a cluster may not)
 
 
 @dataclass(frozen=True)
@@ -223,7 +224,13 @@ def eigenvalues_near(lp: Loop, target: complex, k: int = 12) -> np.ndarray:
     inv = BorderedSolve(lp, target)
     E = lp.E.astype(complex)
     op = spla.LinearOperator(lp.A.shape, matvec=lambda x: inv.solve(E @ x), dtype=complex)
-    nu = spla.eigs(op, k=min(k, lp.A.shape[0] - 2), which="LM", return_eigenvectors=False, tol=1e-10)
+    try:
+        nu = spla.eigs(op, k=min(k, lp.A.shape[0] - 2), which="LM", return_eigenvectors=False, tol=1e-10,
+                       ncv=max(2 * k + 1, 40), maxiter=MAXITER)
+    except spla.ArpackNoConvergence as exc:  # the converged ones (the nearest converge first)
+        nu = exc.eigenvalues
+        if nu.size == 0:
+            raise
     lam = target + 1.0 / nu
     return lam[np.argsort(np.abs(lam - target))]
 
