@@ -220,19 +220,22 @@ class BorderedSolve:
 
 
 def eigenvalues_near(lp: Loop, target: complex, k: int = 12) -> np.ndarray:
-    """The ``k`` eigenvalues (1/s) nearest ``target`` (1/s): Arnoldi on (A - target E)^-1 E (shift-invert)."""
-    inv = BorderedSolve(lp, target)
+    """The ``k`` eigenvalues (1/s) nearest ``target`` (1/s): Arnoldi on (A - target E)^-1 E (shift-invert). If
+    Arnoldi does not converge within :data:`MAXITER` restarts it keeps the eigenvalues that did, or tries once
+    more from a target moved by 1e-3 of its size; an empty array if that fails too."""
     E = lp.E.astype(complex)
-    op = spla.LinearOperator(lp.A.shape, matvec=lambda x: inv.solve(E @ x), dtype=complex)
-    try:
-        nu = spla.eigs(op, k=min(k, lp.A.shape[0] - 2), which="LM", return_eigenvectors=False, tol=1e-10,
-                       ncv=max(2 * k + 1, 40), maxiter=MAXITER)
-    except spla.ArpackNoConvergence as exc:  # the converged ones (the nearest converge first)
-        nu = exc.eigenvalues
-        if nu.size == 0:
-            raise
-    lam = target + 1.0 / nu
-    return lam[np.argsort(np.abs(lam - target))]
+    for shift in (target, target * (1.0 + 1e-3) + 1e-3j * abs(target)):
+        inv = BorderedSolve(lp, shift)
+        op = spla.LinearOperator(lp.A.shape, matvec=lambda x, inv=inv: inv.solve(E @ x), dtype=complex)
+        try:
+            nu = spla.eigs(op, k=min(k, lp.A.shape[0] - 2), which="LM", return_eigenvectors=False, tol=1e-10,
+                           maxiter=MAXITER)
+        except spla.ArpackNoConvergence as exc:  # the converged ones (the nearest converge first)
+            nu = exc.eigenvalues
+        if nu.size:
+            lam = shift + 1.0 / nu
+            return lam[np.argsort(np.abs(lam - target))]
+    return np.zeros(0, dtype=complex)
 
 
 def max_growth(lp: Loop, omegas, sigma: float = 0.0, k: int = 12) -> tuple[complex, np.ndarray]:
@@ -246,7 +249,12 @@ def max_growth(lp: Loop, omegas, sigma: float = 0.0, k: int = 12) -> tuple[compl
     for om in np.atleast_1d(omegas):
         lam = eigenvalues_near(lp, complex(sigma, om), k)
         lam = lam[lam.imag >= -1e-12]
+        if lam.size == 0:  # Arnoldi failed near this target: skip it
+            per.append(np.nan)
+            continue
         found.append(lam[np.argmax(lam.real)])
         per.append(found[-1].real)
+    if not found:
+        raise RuntimeError("loop_modes.max_growth: Arnoldi converged near none of the targets")
     found = np.array(found)
     return complex(found[np.argmax(found.real)]), np.array(per)
