@@ -133,3 +133,19 @@ def test_modes_api_with_an_actuator_agrees_between_assumed_modes_and_fem():
 def test_bad_sensor_stages_names_the_key(change, key):
     with pytest.raises(ValueError, match=key.replace(".", r"\.")):
         sepipe.compose(["constants=consistent", *change])
+
+
+@pytest.mark.parametrize("site, gain", [("anchor", G_ANCHOR), ("counterweight", G_CW)])
+def test_a_one_lag_sensor_keeps_every_mode_decaying(site, gain):
+    """AC24: with one lag Re(g H) > 0 at every frequency, so with the ideal servo no mode grows (round-off only,
+    below 1e-6 1/h), while four lags of the same mean delay make a mode grow at about sigma_max (FEM, 120
+    elements, tau = 100 s: the band is resolved at n_elements x tau = 12000 s; complete spectrum)."""
+    cfg, model, q = _built(["model.method=fem", "model.n_elements=120"])
+    tc = cfg.control.centering_h * HOUR
+    rates = {}
+    for k in (1, 4):
+        lp = loop_modes.loop(model, q, site, _impedance(model, site), gain, delay_s=100.0, stages=k,
+                             centering_s=tc, servo_ideal=True)
+        rates[k] = loop_modes.eigenvalues(lp).real.max() * HOUR
+    assert rates[1] < 1e-6
+    assert rates[4] > 0.5 * reflection.predict(model.params, site, gain, 100.0).growth_rate * HOUR
