@@ -135,11 +135,12 @@ def test_bad_sensor_stages_names_the_key(change, key):
         sepipe.compose(["constants=consistent", *change])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("site, gain", [("anchor", G_ANCHOR), ("counterweight", G_CW)])
 def test_a_one_lag_sensor_keeps_every_mode_decaying(site, gain):
     """AC24: with one lag Re(g H) > 0 at every frequency, so with the ideal servo no mode grows (round-off only,
     below 1e-6 1/h), while four lags of the same mean delay make a mode grow at about sigma_max (FEM, 120
-    elements, tau = 100 s: the band is resolved at n_elements x tau = 12000 s; complete spectrum)."""
+    elements, tau = 100 s: the band is resolved at n_elements x tau = 12000 s; complete spectrum). 10-40 s."""
     cfg, model, q = _built(["model.method=fem", "model.n_elements=120"])
     tc = cfg.control.centering_h * HOUR
     rates = {}
