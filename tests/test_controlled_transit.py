@@ -31,7 +31,8 @@ def _feedback(gain):
 @pytest.mark.parametrize("site, gain", [("anchor", 0.178), ("counterweight", 1.85)])
 def test_a_parked_climber_is_the_actuator_with_a_point_mass(ribbon, site, gain):
     """A 3 t climber parked 2000 km up on the controlled ribbon, started 5 km off its equilibrium, against
-    ActuatorSystem on the model with the climber as a fixed point mass (radial inertia): 3 h, rtol 1e-10."""
+    ActuatorSystem on the model with the climber as a fixed point mass (radial inertia): 3 h, rtol 1e-12 (the two
+    paths differ by their integration error: 5.9 mm in b at rtol 1e-10, 0.42 mm at 1e-11, 0.057 mm at 1e-12)."""
     p, model, q_eq, rows = ribbon
     s_c, m_c = 2000e3, 3000.0
     act = actuator.ActuatorSystem(model, _feedback(gain), q_eq, site=site)
@@ -41,14 +42,14 @@ def test_a_parked_climber_is_the_actuator_with_a_point_mass(ribbon, site, gain):
     kick = np.linalg.solve(parked.stiffness(q_p), parked.probes["station"])
     q0 = q_p + 5e3 * kick / (parked.probes["station"] @ kick)
     t = np.linspace(0.0, 3 * 3600.0, 37)
-    run = transit_solve.simulate(sy, np.append(q0, 0.0), np.zeros(model.n + 1), t[-1], t.size, rtol=1e-10,
-                                 atol_m=1e-6)
+    run = transit_solve.simulate(sy, np.append(q0, 0.0), np.zeros(model.n + 1), t[-1], t.size, rtol=1e-12,
+                                 atol_m=1e-8)
     # the same ribbon with the climber as a mass point; its equilibrium is the law's reference (F_0 = -T_ref),
     # and the controller keeps the compensation kappa it was designed with on the empty ribbon
     ref_sys = actuator.ActuatorSystem(parked, _feedback(gain), q_p, site=site)
     ref_sys.kappa = act.kappa
     x0 = np.concatenate([q0, [0.0], np.zeros(model.n + 1)])
-    X = actuator.simulate(ref_sys, x0, t, rtol=1e-10, atol=1e-6)[0]
+    X = actuator.simulate(ref_sys, x0, t, rtol=1e-12, atol=1e-8)[0]
     np.testing.assert_allclose(run.q[-1], X[model.n], atol=1e-3 + 1e-6 * np.abs(X[model.n]).max())
     np.testing.assert_allclose(run.q[:-1], X[:model.n], atol=1e-3)
 

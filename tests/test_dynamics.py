@@ -309,7 +309,9 @@ class _Failed:
 
 @pytest.mark.parametrize("mode", ["status", "nan", "short"])
 def test_reported_solver_failure_raises(monkeypatch, mode):
-    # solve_ivp reporting failure, returning NaN, or stopping early must all raise in integrate and simulate.
+    # solve_ivp reporting failure, returning NaN, or stopping early must all raise in integrate and simulate;
+    # simulate's diagnosis may turn the failure into a ValueError naming the changed keys (here the probe on the
+    # case's own keys takes the compiled path, which the fake does not reach), its message keeping the solver's.
     real = integrate_mod.solve_ivp
 
     def fake(*args, **kwargs):
@@ -324,7 +326,7 @@ def test_reported_solver_failure_raises(monkeypatch, mode):
 
     monkeypatch.setattr(integrate_mod, "solve_ivp", fake)
     for extra in (["sim.backend=scipy"], ["model.method=fem", "model.n_elements=10"]):
-        with pytest.raises(RuntimeError, match="integration failed"):
+        with pytest.raises((RuntimeError, ValueError), match="integration failed"):
             sepipe.simulate(sepipe.compose(["sim.duration_h=1", *extra]))
 
 
@@ -343,7 +345,7 @@ def test_reported_cyrk_failure_raises(monkeypatch, mode):
                 self.y[0, -1] = np.nan
 
     monkeypatch.setattr(cyrk_c, "solve", lambda *a, **k: Res(real(*a, **k)))
-    with pytest.raises(RuntimeError, match="integration failed"):
+    with pytest.raises((RuntimeError, ValueError), match="integration failed"):  # ValueError: the diagnosis'
         sepipe.simulate(sepipe.compose(["sim.duration_h=1", "sim.backend=cyrk"]))
 
 

@@ -35,6 +35,7 @@ from .control_runs import (ACTUATORS, CASES, GAIN_TOLERANCE, HEAD, METRICS, RECO
                            SAME, SETTINGS, T, TWIN_KEYS, _close, _counterweight, _energy, _exceeded, _num, _offset,
                            _order, _records, _rows, _settled, best_rows, default_settings, nominal,
                            reference_settings)
+from .control_delay import converged_caveat, delay_markdown, slowest_mode
 from .control_transit import transit_section
 from .prose import fill, join
 
@@ -159,7 +160,7 @@ def _word(a: float, b: float, smaller: str, larger: str) -> str:
     return fill(T, "equal") if _close(a, b) else fill(T, smaller if a < b else larger)
 
 
-def _compare(recs: pd.DataFrame, bests: dict) -> tuple[str, dict]:
+def _compare(recs: pd.DataFrame, bests: dict, locus=None) -> tuple[str, dict]:
     """The two actuators' optimal runs after the same start (control_offset): the paragraph, and ``fast``,
     ``slow``, ``factor`` (of the settling times) if one settles faster."""
     if recs.empty:
@@ -175,9 +176,16 @@ def _compare(recs: pd.DataFrame, bests: dict) -> tuple[str, dict]:
         return fill(T, "verdict.compare.same", offset_km=offset_km, t=f["time_below_1km_h"]), {}
     tau = {a: _tau(bests[a]["decay_rate_per_h"]) if a in bests else math.nan for a in (fast, slow)}
     factor = w["time_below_1km_h"] / f["time_below_1km_h"]
+    slowest = slowest_mode(locus, fast, bests.get(fast))
+    a72 = {a: first[a]["amplitude_72h_km"] for a in (fast, slow)}
+    less = min(a72, key=a72.get)
     return fill(T, "verdict.compare", offset_km=offset_km, fast=fast, slow=slow,
                 factor=factor, t_fast=f["time_below_1km_h"],
                 t_slow=w["time_below_1km_h"], tau_fast=tau[fast], tau_slow=tau[slow],
+                efold_ratio=tau[slow] / tau[fast],
+                slowest=fill(T, "verdict.compare.slowest", **slowest) if slowest else "",
+                residual_less=less, residual_ratio=max(a72.values()) / min(a72.values()),
+                residual_lo=min(a72.values()), residual_hi=max(a72.values()),
                 stroke_cmp=_word(f["peak_stroke_km"], w["peak_stroke_km"], "less", "more"),
                 stroke_fast=f["peak_stroke_km"], stroke_slow=w["peak_stroke_km"],
                 rate_cmp=_word(f["peak_rate_m_s"], w["peak_rate_m_s"], "lower", "higher"),
@@ -201,16 +209,16 @@ def _delay_caveat(delay, duration_h: float) -> str:
     return fill(T, "verdict.delay.none", delay=d["delay_s"].max()) if len(d) else ""
 
 
-def _verdict(recs: pd.DataFrame, bests: dict, delay) -> list[str]:
+def _verdict(recs: pd.DataFrame, bests: dict, delay, locus=None, converged: dict | None = None) -> list[str]:
     names = sorted(set(ACTUATORS) | set(recs["actuator"]), key=lambda a: (_order(a), a))
     keys, parts = {}, []
     for name in names:
         keys[name], text = _verdict_actuator(recs, name, bests.get(name))
         parts.append(text)
-    compare, fastest = _compare(recs, bests)
+    compare, fastest = _compare(recs, bests, locus)
     if compare:
         parts.append(compare)
-    caveat = _delay_caveat(delay, _duration(recs))
+    caveat = converged_caveat(converged) or _delay_caveat(delay, _duration(recs))
     key = next(iter(set(keys.values()))) if len(set(keys.values())) == 1 else None
     if key is not None and len(keys) >= 2:
         faster = fill(T, "verdict.claim.faster", **fastest) if fastest and key != "fails" else ""
@@ -224,7 +232,8 @@ def _verdict(recs: pd.DataFrame, bests: dict, delay) -> list[str]:
 
 
 def control_markdown(cat: pd.DataFrame, locus: pd.DataFrame | None, best, figures: dict | None = None,
-                     settings: dict | None = None, delay: pd.DataFrame | None = None) -> str:
+                     settings: dict | None = None, delay: pd.DataFrame | None = None,
+                     converged: dict | None = None) -> str:
     """Section "Oscillation control at the anchor and the counterweight (Edwards' claim)": the law, the gain locus
     of each actuator, the +40 km start, the counterweight changes, the sensor delay, the limits, the energy balance
     and the verdict on each actuator.
@@ -280,7 +289,8 @@ def control_markdown(cat: pd.DataFrame, locus: pd.DataFrame | None, best, figure
                      f"({figures['controlled']})")
     parts += [fill(T, "counterweight.heading"), _counterweight(runs, recs),
               fill(T, "delay.heading"), _delay(delay, recs),
+              *([delay_markdown(converged, figures)] if converged else []),
               fill(T, "limits.heading"), _limits_section(recs),
               _energy(runs, recs), *transit_section(cat), fill(T, "verdict.heading"),
-              *_verdict(recs, bests, delay)]
+              *_verdict(recs, bests, delay, locus, converged)]
     return "\n\n".join(parts)
