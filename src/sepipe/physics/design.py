@@ -37,9 +37,9 @@ def taper_ratio(p: Params) -> float:
 
 def net_radial_acceleration(p: Params, r):
     """Outward specific force of the rotating frame, Omega^2 r - mu / r^2 (m/s^2, eq. 4.2 per unit mass; with the
-    case's other forces of :mod:`sepipe.physics.forces`)."""
+    case's other static forces of :mod:`sepipe.physics.forces`; the tides are not part of the design)."""
     r = np.asarray(r, dtype=float)
-    return forces.radial_v(np.atleast_1d(r).ravel(), 0.0, p.field).reshape(r.shape)
+    return forces.radial_v(np.atleast_1d(r).ravel(), 0.0, forces.static(p.field)).reshape(r.shape)
 
 
 def counterweight_mass(p: Params, L: float | None = None) -> float:

@@ -16,7 +16,14 @@ The forces (each a group of functions below, summed by the field functions at th
   ``U = (mu J2 Re^2 / (2 r^3)) (3 z^2 / r^2 - 1)`` (the geopotential's second zonal harmonic, Vallado,
   *Fundamentals of Astrodynamics and Applications*, eq. 8-21 with P2), on the equator ``-k / (3 r^3)`` with
   ``k = 3/2 J2 mu Re^2``, so the radial force ``-k / r^4``;
-  acceleration ``-(k / r^5) (x (1 - 5 z^2/r^2), y (1 - 5 z^2/r^2), z (3 - 5 z^2/r^2))``.
+  acceleration ``-(k / r^5) (x (1 - 5 z^2/r^2), y (1 - 5 z^2/r^2), z (3 - 5 z^2/r^2))``;
+* the Moon's and the Sun's tides (``environment.moon``, ``environment.sun``), third-body gravity in the
+  rotating frame, time-dependent (:mod:`sepipe.physics.thirdbody`: the exact form, its potential and the
+  bodies' positions packed at the end of ``fp``; slot ``tide`` holds where that block starts, 0 = off).
+
+The statics, the linear modes and the design evaluate the field at t = 0: with the tides on, the equilibrium
+and the modes are those of the tide at the run's start (the epoch), frozen; :func:`static` gives the field
+without the time-dependent forces (what the design uses).
 
 The radial (longitudinal) models live on the equatorial x axis and use :func:`radial` (f(r), outward),
 :func:`radial_gradient` (df/dr) and :func:`potential_slope`; the planar model uses :func:`accel3` and, for its
@@ -29,19 +36,33 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from . import thirdbody
+
 # J2 of the Earth and its reference radius: EGM2008 (Pavlis et al. 2012), J2 = -sqrt(5) C20
 J2_EARTH = 1.08262668e-3
 J2_RADIUS = 6378136.3  # m
 
 # Slots of the packed field vector ``fp``: one per parameter of the forces above.
-LAYOUT = ("Omega", "Omega2", "mu", "k_j2")
-OMEGA, OMEGA2, MU, K_J2 = range(len(LAYOUT))
+LAYOUT = ("Omega", "Omega2", "mu", "k_j2", "tide")
+OMEGA, OMEGA2, MU, K_J2, TIDE = range(len(LAYOUT))
 
 
-def field(Omega: float, mu: float, j2: float = 0.0, j2_radius: float = J2_RADIUS) -> np.ndarray:
-    """The packed field vector ``fp`` (see :data:`LAYOUT`): spin rate Omega (rad/s), its square, GM mu (m^3/s^2)
-    and the J2 factor k = 3/2 J2 mu Re^2 (m^5/s^2; 0 switches the term off)."""
-    return np.array([Omega, Omega**2, mu, 1.5 * j2 * mu * j2_radius**2])
+def field(Omega: float, mu: float, j2: float = 0.0, j2_radius: float = J2_RADIUS, tide=None) -> np.ndarray:
+    """The packed field vector ``fp`` (see :data:`LAYOUT`): spin rate Omega (rad/s), its square, GM mu (m^3/s^2),
+    the J2 factor k = 3/2 J2 mu Re^2 (m^5/s^2; 0 switches the term off) and, with ``tide`` (the vector of
+    :func:`sepipe.physics.thirdbody.pack`), the third bodies appended, slot ``tide`` pointing at them."""
+    head = np.array([Omega, Omega**2, mu, 1.5 * j2 * mu * j2_radius**2, 0.0])
+    if tide is None:
+        return head
+    head[TIDE] = head.size
+    return np.concatenate([head, np.asarray(tide, dtype=float)])
+
+
+def static(fp) -> np.ndarray:
+    """A copy of ``fp`` without its time-dependent forces (the tides): the field the design is made for."""
+    out = np.array(fp, dtype=float)
+    out[TIDE] = 0.0
+    return out
 
 
 def describe(fp) -> dict[str, float]:
@@ -56,6 +77,8 @@ def radial(r, t, fp):
     f = fp[OMEGA2] * r - fp[MU] / (r * r)
     if fp[K_J2] != 0.0:
         f -= fp[K_J2] / (r * r * r * r)
+    if fp[TIDE] != 0.0:
+        f += thirdbody.accel(r, 0.0, 0.0, t, fp, int(fp[TIDE]))[0]
     return f
 
 
@@ -65,6 +88,8 @@ def radial_gradient(r, t, fp):
     g = fp[OMEGA2] + 2.0 * fp[MU] / r**3.0
     if fp[K_J2] != 0.0:
         g += 4.0 * fp[K_J2] / r**5.0
+    if fp[TIDE] != 0.0:
+        g += thirdbody.gradient_diag(r, 0.0, 0.0, t, fp, int(fp[TIDE]))[0]
     return g
 
 
@@ -74,6 +99,8 @@ def potential(r, t, fp):
     u = -fp[MU] / r - 0.5 * fp[OMEGA2] * r**2.0
     if fp[K_J2] != 0.0:
         u -= fp[K_J2] / (3.0 * r**3.0)
+    if fp[TIDE] != 0.0:
+        u += thirdbody.potential(r, 0.0, 0.0, t, fp, int(fp[TIDE]))
     return u
 
 
@@ -83,6 +110,12 @@ def potential_slope(r_ref, r, t, fp):
     s = fp[MU] / (r * r_ref) - 0.5 * fp[OMEGA2] * (r + r_ref)
     if fp[K_J2] != 0.0:
         s += fp[K_J2] * (r * r + r * r_ref + r_ref * r_ref) / (3.0 * (r * r_ref) ** 3.0)
+    if fp[TIDE] != 0.0:
+        b = int(fp[TIDE])
+        if r == r_ref:
+            s -= thirdbody.accel(r, 0.0, 0.0, t, fp, b)[0]
+        else:
+            s += thirdbody.potential_change(r_ref, r - r_ref, 0.0, 0.0, t, fp, b) / (r - r_ref)
     return s
 
 
@@ -97,6 +130,10 @@ def lateral_gradients(r, t, fp):
         c = fp[K_J2] / r**5.0
         yy -= c
         zz -= 3.0 * c
+    if fp[TIDE] != 0.0:
+        _, ty, tz = thirdbody.gradient_diag(r, 0.0, 0.0, t, fp, int(fp[TIDE]))
+        yy += ty
+        zz += tz
     return yy, zz
 
 
@@ -114,6 +151,11 @@ def accel3(x, y, z, t, fp):
         ax -= c * x * (1.0 - 5.0 * zeta2)
         ay -= c * y * (1.0 - 5.0 * zeta2)
         az -= c * z * (3.0 - 5.0 * zeta2)
+    if fp[TIDE] != 0.0:
+        tx, ty, tz = thirdbody.accel(x, y, z, t, fp, int(fp[TIDE]))
+        ax += tx
+        ay += ty
+        az += tz
     return ax, ay, az
 
 
@@ -127,6 +169,8 @@ def potential3_change(x0, dx, y, z, t, fp):
         # U_J2 = k z^2 / r^5 - k / (3 r^3); r^3 - x0^3 = (r - x0)(r^2 + r x0 + x0^2), r - x0 = d2 / (r + x0)
         cube = d2 / (rad + x0) * (rad * rad + rad * x0 + x0 * x0)
         u += fp[K_J2] * (cube / (3.0 * (rad * x0) ** 3.0) + z * z / rad**5.0)
+    if fp[TIDE] != 0.0:
+        u += thirdbody.potential_change(x0, dx, y, z, t, fp, int(fp[TIDE]))
     return u
 
 
@@ -199,11 +243,12 @@ def j2_geo_radius(fp) -> float:
     in J2: r_G (1 + k / (3 mu r_G^2)) with r_G = (mu / Omega^2)^(1/3)."""
     from scipy.optimize import brentq
 
+    fp = static(fp)
     rg = (fp[MU] / fp[OMEGA2]) ** (1.0 / 3.0)
     return float(brentq(lambda r: radial(r, 0.0, fp), 0.9 * rg, 1.1 * rg, xtol=1e-9, rtol=4 * np.finfo(float).eps))
 
 
-__all__ = ["LAYOUT", "J2_EARTH", "J2_RADIUS", "field", "describe", "radial", "radial_gradient", "potential",
+__all__ = ["LAYOUT", "J2_EARTH", "J2_RADIUS", "field", "static", "describe", "radial", "radial_gradient", "potential",
            "potential_slope", "lateral_gradients", "accel3", "potential3_change", "radial_v", "radial_gradient_v",
            "potential_v", "potential_slope_v", "lateral_gradients_v", "accel3_v", "potential3_change_v",
            "j2_geo_radius"]

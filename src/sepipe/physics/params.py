@@ -7,7 +7,8 @@ ranges; everything downstream receives a frozen :class:`Params`.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from functools import cached_property
+from dataclasses import dataclass, field, replace
 
 KM = 1.0e3  # m
 TONNE = 1.0e3  # kg
@@ -31,6 +32,8 @@ class Params:
     climber_inertia : keep the climber's radial kinetic energy (the thesis drops it, eq. 3.11).
     j2, j2_radius : Earth's J2 zonal coefficient (-; 0 = a spherical Earth, the thesis) and its reference
         radius (m); the force field :attr:`field` carries them (:mod:`sepipe.physics.forces`).
+    tide : the Moon's and the Sun's third-body block of the field (:func:`sepipe.physics.thirdbody.pack`: GMs,
+        the frame's angle, the bodies' table), or None (no tides, the thesis).
     """
 
     R: float
@@ -51,13 +54,15 @@ class Params:
     climber_inertia: bool = False
     j2: float = 0.0
     j2_radius: float = 6378136.3
+    tide: object = field(default=None, compare=False, repr=False)
 
-    @property
+    @cached_property
     def field(self):
-        """The packed body-force field ``fp`` of :mod:`sepipe.physics.forces` (float64 vector)."""
-        from .forces import field
+        """The packed body-force field ``fp`` of :mod:`sepipe.physics.forces` (float64 vector, made once per
+        Params; only the tides' memo slots are ever written, by the field functions)."""
+        from .forces import field as _field
 
-        return field(self.Omega, self.mu, self.j2, self.j2_radius)
+        return _field(self.Omega, self.mu, self.j2, self.j2_radius, self.tide)
 
     @property
     def sigma(self) -> float:

@@ -60,6 +60,17 @@ def unstretched_length_km(cfg: DictConfig) -> float:
     return (b["L01"] + b["L02"]) / KM
 
 
+def _tide(cfg: DictConfig):
+    """The tides' block of the force field (:mod:`sepipe.pipeline.ephemeris`), or None when both are off."""
+    env = cfg.get("environment") or {}
+    if not (env.get("moon", False) or env.get("sun", False)):
+        return None
+    from . import ephemeris
+
+    return ephemeris.tide_block(env.epoch, float(env.longitude_deg), cfg.sim.duration_h * HOUR,
+                                bool(env.moon), bool(env.sun))
+
+
 def to_params(cfg: DictConfig) -> Params:
     """SI parameters of a case; m_c from eq. (2.13) when ``counterweight.mass_t`` is null, times scale.
 
@@ -71,6 +82,6 @@ def to_params(cfg: DictConfig) -> Params:
     static = Motion(cfg.climber.motion) is Motion.static
     p = Params(**b, m_s=cfg.station.mass_t * TONNE, m_c=0.0, m_e=cfg.climber.mass_kg if static else 0.0,
                d_e=cfg.climber.position_km * KM, climber_inertia=bool(cfg.climber.radial_inertia),
-               j2=forces.J2_EARTH if env.get("j2", False) else 0.0, j2_radius=forces.J2_RADIUS)
+               j2=forces.J2_EARTH if env.get("j2", False) else 0.0, j2_radius=forces.J2_RADIUS, tide=_tide(cfg))
     m_c = design.counterweight_mass(p) if cfg.counterweight.mass_t is None else cfg.counterweight.mass_t * TONNE
     return p.with_(m_c=m_c * cfg.counterweight.scale)

@@ -177,6 +177,11 @@ class ControlConfig:
 class EnvironmentConfig:
     """Forces beyond the thesis' spherical Earth (sepipe.physics.forces), each off by default."""
     j2: bool = False  # Earth's oblateness, the J2 zonal term (EGM2008 J2 and reference radius)
+    moon: bool = False  # the Moon's tide: third-body gravity, exact (sepipe.physics.thirdbody), DE421 positions
+    sun: bool = False  # the Sun's tide, the same way
+    # the instant of the run's t = 0 (ISO 8601, UTC): fixed, so runs are reproducible; within DE421's span
+    epoch: str = "2030-01-01T00:00:00"
+    longitude_deg: float = 0.0  # the anchor's longitude east (deg): sets the tides' phases, not their amplitudes
 
 
 @dataclass

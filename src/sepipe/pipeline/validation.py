@@ -70,6 +70,7 @@ def validate(cfg: DictConfig, linear: bool = False) -> None:
         validate_transit(cfg)
     validate_control(cfg, linear)
     validate_dynamics(cfg)
+    validate_environment(cfg)
     inert.record(cfg)
 
 
@@ -95,6 +96,19 @@ def validate_dynamics(cfg: DictConfig) -> None:
     if Motion(cfg.climber.motion) is Motion.transit and Method(m.method) is not Method.assumed_modes:
         raise ValueError("model.method: a planar transit needs model.method=assumed_modes (a FEM ribbon "
                          "has no compiled planar path; the convergence study runs FEM without climbers)")
+
+
+def validate_environment(cfg: DictConfig) -> None:
+    """Checks of the ``environment`` keys: the anchor's longitude, and for the tides an epoch the ephemeris covers
+    for the whole run."""
+    env = cfg.environment
+    _check("environment.longitude_deg", env.longitude_deg, -180.0, 360.0)
+    if env.moon or env.sun:
+        from . import ephemeris
+
+        why = ephemeris.epoch_error(env.epoch, cfg.sim.duration_h * 3600.0)
+        if why is not None:
+            raise ValueError(why)
 
 
 def derive(cfg: DictConfig) -> None:
