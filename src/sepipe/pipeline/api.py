@@ -13,6 +13,7 @@ from ..physics.longitudinal.statics import solve_equilibrium
 from ..physics.params import HOUR
 from .build import build_model, initial_state  # public: sepipe.build_model; initial_state for the tests
 from .control_run import simulate_control
+from . import environment_outputs
 from .dataset import modes_dataset, run_dataset
 from .diagnosis import explain
 from .loop_run import closed_loop_modes
@@ -66,12 +67,13 @@ def simulate(cfg: DictConfig) -> xr.Dataset:
     shipped is a ValueError naming that key (:func:`sepipe.pipeline.diagnosis.explain`)."""
     validate(cfg)
     try:
-        return _simulate(cfg)
+        ds = _simulate(cfg)
     except RuntimeError as exc:
         err = explain(cfg, exc)
         if err is None:
             raise
         raise err from exc
+    return environment_outputs.add(ds, to_params(cfg), Dynamics(cfg.model.dynamics) is Dynamics.planar)
 
 
 def _simulate(cfg: DictConfig) -> xr.Dataset:

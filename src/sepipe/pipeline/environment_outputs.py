@@ -1,0 +1,86 @@
+"""What a run with an environment carries (issue 22, item 2): the environment's forces it applied, per unit
+mass, at the station and the counterweight, and the response's amplitude at each tidal line.
+
+* ``station_environment_accel``, ``counterweight_environment_accel`` (time x direction, m/s^2): the
+  environment's part of the body force (J2 and the tides: the field minus a spherical Earth's) at the
+  station's and the counterweight's reference positions on the x axis, in the rotating frame; attribute
+  ``applied`` says which directions the model feels (a radial model: radial only);
+* ``tide_amplitude`` (series x line, km) and ``tide_phase`` (series x line, deg; y = A cos(w t - phase)) of
+  each displacement series of the run (``station_displacement``, ``counterweight_displacement`` and, in the
+  plane, the along-track and out-of-plane ones) at the lines the run's length separates
+  (:func:`sepipe.physics.tidal_lines.fit`), coordinates ``line`` and ``line_period_h``; attributes
+  ``tide_lines_blended`` (line -> the line it is blended into) and the fit's residual per series.
+"""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import xarray as xr
+
+from ..physics import forces, tidal_lines
+from ..physics.params import HOUR
+
+DIRECTIONS = ("radial", "along_track", "out_of_plane")
+SERIES = ("station_displacement", "counterweight_displacement", "station_along_track",
+          "counterweight_along_track", "station_out_of_plane", "counterweight_out_of_plane")
+
+
+def active(p) -> bool:
+    """Whether the case has an environment force (J2 or a tide)."""
+    return p.j2 != 0.0 or p.tide is not None
+
+
+def applied_accelerations(p, t_s) -> dict[str, np.ndarray]:
+    """The environment's body force (time, 3) (m/s^2) at the station's and the counterweight's reference
+    positions (:func:`sepipe.physics.forces.accel3` of the case's field minus that of a spherical Earth)."""
+    fp, bare = p.field, forces.field(p.Omega, p.mu)
+    out = {}
+    for name, x in (("station", p.station_radius), ("counterweight", p.R + (1.0 + p.eps0) * p.L0)):
+        out[name] = np.array([np.subtract(forces.accel3(x, 0.0, 0.0, t, fp), forces.accel3(x, 0.0, 0.0, t, bare))
+                              for t in t_s])
+    return out
+
+
+def add(ds: xr.Dataset, p, planar: bool) -> xr.Dataset:
+    """``ds`` with the environment's variables (module docstring) when the case has an environment."""
+    if not active(p):
+        return ds
+    t_s = ds["time"].values * HOUR
+    acc = applied_accelerations(p, t_s)
+    applied = "radial, along_track, out_of_plane" if planar else "radial"
+    for name, a in acc.items():
+        ds[f"{name}_environment_accel"] = (("time", "direction"), a, {
+            "units": "m s-2", "applied": applied,
+            "long_name": f"environment's body force per unit mass (J2, tides) at the {name}'s reference position"})
+    ds = ds.assign_coords(direction=("direction", list(DIRECTIONS), {"long_name": "rotating-frame direction"}))
+    if p.tide is None:
+        return ds
+    return _lines(ds, p, t_s)
+
+
+def _lines(ds: xr.Dataset, p, t_s) -> xr.Dataset:
+    own = 2 * np.pi / (ds["period"].values * HOUR) if "period" in ds else ()
+    series = [k for k in SERIES if k in ds]
+    fits = {}
+    for k in series:
+        try:
+            fits[k] = tidal_lines.fit(t_s, ds[k].values, p.Omega, own_omegas=own)
+        except ValueError:  # too short a run for any line: no amplitudes, said in the attributes
+            ds.attrs["tide_lines"] = f"none: a run of {t_s[-1] / HOUR:g} h separates no tidal line"
+            return ds
+    first = fits[series[0]]
+    ds = ds.assign_coords(line=("line", list(first.lines), {"long_name": "tidal line (Doodson's name)"}),
+                          line_period_h=("line", 2 * np.pi / first.omega / HOUR,
+                                         {"units": "h", "long_name": "the line's period in the rotating frame"}),
+                          series=("series", series, {"long_name": "displacement series fitted"}))
+    ds["tide_amplitude"] = (("series", "line"), np.array([fits[k].amplitude for k in series]), {
+        "units": "km", "long_name": "amplitude of the displacement at each tidal line (harmonic fit)"})
+    ds["tide_phase"] = (("series", "line"), np.degrees(np.array([fits[k].phase for k in series])), {
+        "units": "degree", "long_name": "phase at each tidal line, y = A cos(w t - phase), t from the epoch"})
+    ds.attrs["tide_lines_blended"] = json.dumps(first.blended)
+    ds.attrs["tide_fit_residual_km"] = json.dumps({k: fits[k].residual_rms for k in series})
+    return ds
+
+
+__all__ = ["DIRECTIONS", "SERIES", "active", "applied_accelerations", "add"]
