@@ -161,3 +161,18 @@ def test_epoch_near_the_end_of_the_span_counts_the_run():
     """An epoch inside DE421 whose run would leave it is refused, naming the epoch and the span."""
     with pytest.raises(ValueError, match="environment.epoch.*DE421"):
         sepipe.compose(["environment.sun=true", "environment.epoch=2053-10-08T00:00:00", "sim.duration_h=48"])
+
+
+def test_energy_changes_by_the_work_of_the_tides():
+    """A free 48 h run under the Moon and the Sun: the rotating-frame energy changes by the work of the tides'
+    time dependence (2.4 kJ), to the trapezoid's error in the work's quadrature: 2.3e-5 of it at 1-min samples,
+    5.7e-4 at 5 min (measured; second order in the step)."""
+    gaps = []
+    for step in (1, 5):
+        ds = sepipe.simulate(sepipe.compose(["constants=earth", "sim.duration_h=48", f"sim.output_step_min={step}",
+                                             "environment.moon=true", "environment.sun=true"]))
+        e, w = ds.energy_change.values, ds.environment_work.values
+        assert np.abs(w).max() > 1e3
+        gaps.append(np.abs(e - w).max() / np.abs(w).max())
+    assert gaps[0] < 5e-5
+    assert 15 < gaps[1] / gaps[0] < 35  # second order: 25 for a 5 times coarser step

@@ -91,4 +91,8 @@ def _simulate(cfg: DictConfig) -> xr.Dataset:
     n_out = int(round(s.duration_h * 60.0 / s.output_step_min)) + 1
     traj = integrate(model, q0, v0, s.duration_h * HOUR, n_out, method=s.solver, rtol=s.rtol, atol_m=s.atol_m,
                      backend=s.backend)
-    return run_dataset(cfg, model, eq, mo, traj)
+    ds = run_dataset(cfg, model, eq, mo, traj)
+    if model.params.tide is not None:  # the energy changes by the tides' work (the energy balance)
+        ds["environment_work"] = ("time", environment_outputs.tide_work(model, traj), {
+            "units": "J", "long_name": "work of the tides' time dependence, the integral of dV/dt at fixed q"})
+    return ds

@@ -65,7 +65,7 @@ def run_dataset(cfg: DictConfig, model, eq, mo, traj, energy=None) -> xr.Dataset
     station = pr["station"] @ traj.q
     upper = pr["upper"] @ traj.q
     if energy is None:
-        energy = np.array([model.energy(q, v) for q, v in zip(traj.q.T, traj.qdot.T)])
+        energy = np.array([model.energy(q, v, t) for q, v, t in zip(traj.q.T, traj.qdot.T, traj.t)])
     energy = np.asarray(energy, dtype=float)
     data = {
         "station_displacement": _var("time", station / KM, "km",

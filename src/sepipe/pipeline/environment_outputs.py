@@ -42,6 +42,14 @@ def applied_accelerations(p, t_s) -> dict[str, np.ndarray]:
     return out
 
 
+def tide_work(model, traj) -> np.ndarray:
+    """The work (J) of the tides' explicit time dependence along a free longitudinal run, the cumulative
+    trapezoid of :meth:`sepipe.physics.discretization.model.Model.potential_rate`: the change of the run's
+    rotating-frame energy (``energy_change``) equals it up to the integrator's and the quadrature's error."""
+    rate = np.array([model.potential_rate(q, t) for q, t in zip(traj.q.T, traj.t)])
+    return np.concatenate([[0.0], np.cumsum(0.5 * (rate[1:] + rate[:-1]) * np.diff(traj.t))])
+
+
 def add(ds: xr.Dataset, p, planar: bool) -> xr.Dataset:
     """``ds`` with the environment's variables (module docstring) when the case has an environment."""
     if not active(p):
@@ -83,4 +91,4 @@ def _lines(ds: xr.Dataset, p, t_s) -> xr.Dataset:
     return ds
 
 
-__all__ = ["DIRECTIONS", "SERIES", "active", "applied_accelerations", "add"]
+__all__ = ["DIRECTIONS", "SERIES", "active", "applied_accelerations", "tide_work", "add"]

@@ -93,9 +93,15 @@ class Model:
         v_el = 0.5 * q @ (self.K @ q) + self.g_el @ q
         return float(v_body + v_el)
 
-    def energy(self, q, qdot):
-        """Rotating-frame energy T + V(q) - V(0) (J), a constant of the motion (no explicit time)."""
-        return 0.5 * qdot @ (self.M @ qdot) + self.potential(q)
+    def energy(self, q, qdot, t: float = 0.0):
+        """Rotating-frame energy T + V(q, t) - V(0, t) (J): a constant of the motion when no force depends on
+        time; with the tides it changes by the work of their explicit time dependence (:meth:`potential_rate`)."""
+        return 0.5 * qdot @ (self.M @ qdot) + self.potential(q, t)
+
+    def potential_rate(self, q, t: float, h: float = 10.0):
+        """d/dt [V(q, t) - V(0, t)] at fixed q (W), by a central difference over +-h s (the tides' periods are
+        hours: its error is (omega h)^2 / 6, below 1e-6). Zero when no force depends on time."""
+        return (self.potential(q, t + h) - self.potential(q, t - h)) / (2.0 * h)
 
 
 def _gram(A, weights):
