@@ -24,4 +24,5 @@ rule all:
         rules.plot_transit.output,
         rules.plot_control.output,
         rules.plot_planar.output,
+        rules.plot_tides.output,
         rules.make_studies_report.output,

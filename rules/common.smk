@@ -24,10 +24,13 @@ CONTROL = config["studies"]["control"]
 CONTROL_CASES = list(CONTROL["cases"])
 PLANAR = config["studies"]["planar"]
 PLANAR_CASES = list(PLANAR["cases"])
+TIDES = config["studies"]["tides"]
+TIDES_CASES = list(TIDES["cases"])
 TRANSIT_RUNS = [(TRANSIT["preset"], case) for case in TRANSIT_CASES]
 CONTROL_RUNS = [(CONTROL["preset"], case) for case in CONTROL_CASES]
 PLANAR_RUNS = [(PLANAR["preset"], case) for case in PLANAR_CASES]
-STUDY_RUNS = TRANSIT_RUNS + CONTROL_RUNS + PLANAR_RUNS  # (preset, case) beyond PRESETS x CASES
+TIDES_RUNS = [(TIDES["preset"], case) for case in TIDES_CASES]
+STUDY_RUNS = TRANSIT_RUNS + CONTROL_RUNS + PLANAR_RUNS + TIDES_RUNS  # (preset, case) beyond PRESETS x CASES
 _missing = [f"presets: {p} (no conf/constants/{p}.yaml)" for p in PRESETS if not Path(f"conf/constants/{p}.yaml").is_file()]
 _missing += [f"cases: {c} (no conf/case/{c}.yaml)" for c in CASES if not Path(f"conf/case/{c}.yaml").is_file()]
 _missing += [f"studies: {p}, {c} (no conf/constants/{p}.yaml or conf/case/{c}.yaml)" for p, c in STUDY_RUNS
@@ -99,7 +102,7 @@ def metrics_of(runs):
 
 wildcard_constraints:
     preset="|".join(sorted(set(PRESETS) | {p for p, _ in STUDY_RUNS})),
-    case="|".join(sorted(set(CASES) | set(TRANSIT_CASES) | set(CONTROL_CASES) | set(PLANAR_CASES))),
+    case="|".join(sorted(set(CASES) | set(TRANSIT_CASES) | set(CONTROL_CASES) | set(PLANAR_CASES) | set(TIDES_CASES))),
 
 
 localrules: all, extract_metrics, extract_convergence_metrics, extract_study_metrics, collect_catalog, make_tables

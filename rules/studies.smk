@@ -12,6 +12,9 @@ CONTROL_DELAY_TABLES = {name: f"data/studies/control_delay_{name}.csv"
 CONTROL_DELAY_FIGURES = {name: f"figures/studies/control_{name}.png" for name in ("delay_growth", "delay_tradeoff")}
 PLANAR_METRICS = metrics_of(PLANAR_RUNS)
 PLANAR_FIGURES = {name: f"figures/studies/planar_{name}.png" for name in ("libration", "residual", "periods")}
+TIDES_METRICS = metrics_of(TIDES_RUNS)
+TIDES_TABLES = {name: f"data/studies/tides_{name}.csv" for name in ("pearson", "detuning")}
+TIDES_FIGURES = {name: f"figures/studies/tides_{name}.png" for name in ("periods", "response")}
 
 
 rule plot_transit:
@@ -127,6 +130,35 @@ rule plot_planar:
         "../workflow/scripts/plot_planar.py"
 
 
+rule compute_tides:
+    input:
+        CONF,
+        f"conf/constants/{TIDES['preset']}.yaml",
+        f"conf/case/{TIDES_CASES[0]}.yaml",
+        code=SIM_CODE + ANALYSIS_CODE,
+    output:
+        **{name: report_study(path, f"tides ({TIDES['preset']} preset)", name) for name, path in TIDES_TABLES.items()},
+    log:
+        "logs/compute_tides.log",
+    params:
+        settings=ANALYSIS["tides"],  # workflow/pipeline.yaml: taper ratios, resolutions, detuning
+        overrides=[f"constants={TIDES['preset']}", f"case={TIDES_CASES[0]}", *OVERRIDES, *TIDES["overrides"]],
+    script:
+        "../workflow/scripts/compute_tides.py"
+
+
+rule plot_tides:
+    input:
+        pearson=TIDES_TABLES["pearson"],
+        code=RENDERING_CODE,
+    output:
+        **{name: report_study(path, f"tides ({TIDES['preset']} preset)", name) for name, path in TIDES_FIGURES.items()},
+    log:
+        "logs/plot_tides.log",
+    script:
+        "../workflow/scripts/plot_tides.py"
+
+
 rule make_studies_report:
     input:
         metrics=TRANSIT_METRICS,
@@ -142,6 +174,9 @@ rule make_studies_report:
         planar_modes=rules.compute_planar_modes.output.convergence,
         planar_period_table=rules.compute_planar_modes.output.periods,
         **{f"planar_{name}": path for name, path in PLANAR_FIGURES.items()},
+        tides_metrics=TIDES_METRICS,
+        **{f"tides_{name}": path for name, path in TIDES_TABLES.items()},
+        **{f"tides_fig_{name}": path for name, path in TIDES_FIGURES.items()},
         code=ANALYSIS_CODE + RENDERING_CODE,
     output:
         report=report_study("report/STUDIES.md", "report", "STUDIES.md"),

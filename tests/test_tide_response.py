@@ -66,3 +66,37 @@ def test_tidal_harmonics_match_the_independent_frequency_domain_solution(n_modes
         C, S = got[name]
         np.testing.assert_allclose(C, want, rtol=3e-5, err_msg=name)
         assert S.max() < 1e-3  # m: the response is in phase with the even forcing (0.56 mm measured)
+
+
+@pytest.mark.slow
+def test_frequency_domain_response_matches_a_year_in_the_time_domain():
+    """The planar ribbon (N = 5, out of the plane) for a year under DE421's Moon and Sun: the run's harmonic fit
+    (``tide_amplitude``) against the frequency-domain response of the same model (physics/planar/forced.py),
+    each series' strongest line within 0.6 % (measured 0.43 % at most; K1 out of the plane at the station: 10.80 km
+    against 10.85 km), every
+    line above 10 % of its series' strongest within 8 % (measured: 6.3 % at most, K2 radially at the counterweight,
+    two Rayleigh cells from S2 in a year)."""
+    from sepipe.physics.planar import forced
+
+    cfg = sepipe.compose(["constants=earth", "sim.duration_h=8760", "sim.output_step_min=60", "environment.moon=true",
+                          "environment.sun=true", "model.dynamics=planar", "model.out_of_plane=true"])
+    ds = sepipe.simulate(cfg)
+    p = to_params(cfg)
+    model = build_model(cfg, p.with_(tide=None))
+    q = solve_equilibrium(model).q
+    t = np.arange(0.0, 8760 * 3600.0, 3600.0)
+    names, omegas, F = forced.split(forced.tidal_force(model, p.field, t), t, p.Omega)
+    Q = forced.line_response(model, q, omegas, F)
+    probes = {"station": model.probes["station"], "counterweight": model.probes["counterweight"]}
+    comp = {"displacement": 0, "along_track": 1, "out_of_plane": 2}
+    checked = 0
+    for series in ds["series"].values:
+        point, what = series.split("_", 1)
+        freq = np.array([abs(probes[point] @ Q[names.index(line), comp[what]]) / 1e3 for line in ds["line"].values])
+        fit = ds["tide_amplitude"].sel(series=series).values
+        big = fit > 0.1 * fit.max()
+        np.testing.assert_allclose(fit[big], freq[big], rtol=0.08, err_msg=series)
+        top = int(np.argmax(fit))
+        assert fit[top] == pytest.approx(freq[top], rel=6e-3), series
+        checked += int(big.sum())
+    assert checked >= 12

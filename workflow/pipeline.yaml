@@ -27,6 +27,10 @@ studies:
     cases: [planar_convergence, planar_transit_time, planar_transit_mass, planar_pair, planar_station_mass,
             planar_counterweight]
     overrides: []
+  tides:  # the Moon's and the Sun's tides (issue 22): a lunar month in and out of the plane, earth preset
+    preset: earth
+    cases: [tides_month]
+    overrides: []
 # parameters of the analysis rules
 analysis:
   convergence:
@@ -51,3 +55,12 @@ analysis:
     mesh_max: 20000
     fem_elements: [500, 1000, 2000, 4000]
     n_modes: [24, 48, 96, 150]
+  tides:
+    # issue 22: the linear planar ribbon's periods and steady tidal response against the taper ratio (through
+    # constants.char_height_km; 5.676 is the earth preset's own), at two resolutions, and the out-of-plane
+    # pendulum's detuning (K1 at the station) against the counterweight and the ribbon's length
+    tapers: [1.5, 2.0, 2.5, 3.0, 4.0, 5.676, 8.0, 10.0, 12.0]
+    resolutions: [8, 12]
+    detuning:
+      counterweight.scale: [0.8, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0]
+      ribbon.length_km: [70000.0, 80000.0, 90000.0, 100000.0, 110000.0, 120000.0]

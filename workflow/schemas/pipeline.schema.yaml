@@ -98,6 +98,33 @@ properties:
             type: array
             items: {type: integer, minimum: 1}
             default: [24, 48, 96, 150]
+      tides:
+        description: "the tides study (issue 22, rule compute_tides): Pearson's taper-ratio claim and detuning"
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          tapers:
+            description: taper ratios A_m / A_0 (> 1), set through constants.char_height_km (eq. 2.12)
+            type: array
+            items: {type: number, exclusiveMinimum: 1}
+            minItems: 2
+            default: [1.5, 2.0, 2.5, 3.0, 4.0, 5.676, 8.0, 10.0, 12.0]
+          resolutions:
+            description: legendre_log N of the frequency-domain response (two or more: the convergence check)
+            type: array
+            items: {type: integer, minimum: 2}
+            minItems: 2
+            default: [8, 12]
+          detuning:
+            description: config key -> values of the out-of-plane pendulum's detuning table (K1 at the station)
+            type: object
+            additionalProperties:
+              type: array
+              items: {type: number}
+            default:
+              counterweight.scale: [0.8, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0]
+              ribbon.length_km: [70000.0, 80000.0, 90000.0, 100000.0, 110000.0, 120000.0]
   studies:
     description: sepipe's studies beyond the thesis, each run under one preset (report/STUDIES.md)
     type: object
@@ -149,6 +176,35 @@ properties:
             default: []
           case_overrides:
             description: per case, Hydra overrides appended after the study's (e.g. a shorter trip for one case)
+            type: object
+            additionalProperties:
+              type: array
+              items: {type: string}
+            default: {}
+      tides:
+        description: "the Moon's and the Sun's tides (issue 22): the month run and the taper-ratio study's ribbon"
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          preset:
+            type: string
+            pattern: "^[A-Za-z0-9_]+$"
+            default: earth
+          cases:
+            description: tides cases (conf/case/<name>.yaml); the first one's ribbon is the study's
+            type: array
+            items: {type: string, pattern: "^[A-Za-z0-9_]+$"}
+            uniqueItems: true
+            minItems: 1
+            default: [tides_month]
+          overrides:
+            description: Hydra overrides appended to the study's simulations (after the global ones)
+            type: array
+            items: {type: string}
+            default: []
+          case_overrides:
+            description: per case, Hydra overrides appended after the study's
             type: object
             additionalProperties:
               type: array

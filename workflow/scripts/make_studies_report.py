@@ -8,7 +8,9 @@ compute_control_locus: the closed-loop branches of each actuator, one row per ac
 and the sensor-delay table) and the figures of rule plot_control (``damping``, ``controlled``); ``delay_converged``,
 ``delay_resolution``, ``delay_first``, ``delay_margins`` (rule compute_control_delay) and the figures
 ``delay_growth``, ``delay_tradeoff`` (rule plot_control_delay); ``planar_metrics``, ``planar_modes``,
-``planar_period_table`` and the ``planar_*`` figures (rules compute_planar_modes, plot_planar). Figures are
+``planar_period_table`` and the ``planar_*`` figures (rules compute_planar_modes, plot_planar);
+``tides_metrics``, ``tides_pearson``, ``tides_detuning`` and the ``tides_fig_*`` figures (rules compute_tides,
+plot_tides, the tides cases' metrics). Figures are
 linked relative to the report's folder; the control section follows the transit section
 (``studies_report(..., extra_sections=...)``). The report is written atomically: an interrupted rule leaves the
 previous one, never half a file.
@@ -22,6 +24,7 @@ from sepipe.pipeline.files import atomic_output
 from sepipe.rendering.control_figures import with_run_settings
 from sepipe.rendering.report.control import control_markdown
 from sepipe.rendering.report.planar import planar_markdown
+from sepipe.rendering.report.tides import tides_markdown
 from sepipe.rendering.report.transit import studies_report
 
 
@@ -51,7 +54,12 @@ def main(sm) -> None:
                       for name in ("libration", "residual", "periods")}
     planar = planar_markdown(read_tables(sm.input.planar_metrics), read_table(sm.input.planar_modes, "modes"),
                              read_table(sm.input.planar_period_table, "periods"), planar_figures)
-    text = studies_report(cat, figures, extra_sections=[section, planar])
+    tides = tides_markdown(read_table(sm.input.tides_pearson, "tides taper table"),
+                           read_table(sm.input.tides_detuning, "tides detuning table"),
+                           read_tables(sm.input.tides_metrics),
+                           {k[len("tides_fig_"):]: v for k, v in
+                            relative(sm.input, ("tides_fig_periods", "tides_fig_response"), out).items()})
+    text = studies_report(cat, figures, extra_sections=[section, planar, tides])
     with atomic_output(out) as tmp:
         tmp.write_text(text, encoding="utf-8")
     logging.info("%d transit runs of cases %s, control inputs %s, figures %s -> %s", len(cat),

@@ -150,4 +150,18 @@ def run_metrics(ds) -> dict:
     out["station_equilibrium_km"] = float(ds.attrs["station_equilibrium_km"])
     out["station_max_deviation_from_equilibrium_km"] = float(
         np.abs(ds["station_displacement"].values - out["station_equilibrium_km"]).max())
+    out.update(tide_metrics(ds))
+    return out
+
+
+def tide_metrics(ds) -> dict:
+    """A run with tides: the amplitude (km) of each displacement series at each tidal line it separates,
+    ``tide_<series>_<line>_km`` (:mod:`sepipe.pipeline.environment_outputs`), and each series' largest
+    excursion ``excursion_<series>_km``; empty for a run without them."""
+    if "tide_amplitude" not in ds:
+        return {}
+    amp = ds["tide_amplitude"]
+    out = {f"tide_{s}_{line}_km": float(amp.sel(series=s, line=line))
+           for s in amp["series"].values for line in amp["line"].values}
+    out.update({f"excursion_{s}_km": float(np.abs(ds[s].values).max()) for s in amp["series"].values})
     return out
