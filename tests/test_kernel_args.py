@@ -34,7 +34,7 @@ def test_every_argument_reads_back_in_place(kernel):
 def test_wrong_arguments_are_refused():
     spec = kernel_args.SPECS["longitudinal"]
     values = _values(spec)
-    with pytest.raises(ValueError, match="7 arguments"):
+    with pytest.raises(ValueError, match=f"{len(spec)} arguments"):
         kernel_args.pack("longitudinal", 4, *values[:-1])
     values[1] = np.zeros(3)  # J must be a matrix
     with pytest.raises(ValueError, match="argument J must be mat"):

@@ -1,6 +1,8 @@
 """Every (system, path) pair on the same states: the compiled C callback, called with the arguments its solver
-packs (sepipe.physics.runtime.kernel_args), against the Python reference of the same system, with and without the J2 force (1e-12 of each block's
-scale: the two differ only in the order of their sums and in M^-1 folded into the compiled matrices).
+packs (sepipe.physics.runtime.kernel_args), against the Python reference of the same system, with and without the J2 force
+and with sunlight's pressure (a surface force on the area weights, time-dependent: the Sun's table of the default
+epoch) (1e-12 of each block's scale: the two differ only in the order of their sums and in M^-1 folded into the
+compiled matrices).
 """
 from __future__ import annotations
 
@@ -32,8 +34,17 @@ RNG = np.random.default_rng(7)
 TOL = 1e-12
 
 
-def _params(j2: bool):
-    return to_params(sepipe.compose(["constants=consistent", f"environment.j2={str(j2).lower()}"]))
+ENVIRONMENTS = {"spherical": [], "j2": ["environment.j2=true"],
+                # the Sun's table must cover the latest time a system asks (planar_transit: up to 80 h)
+                "srp": ["environment.solar_pressure=true", "sim.duration_h=100"],
+                "srp_out_of_plane": ["environment.solar_pressure=true", "sim.duration_h=100",
+                                     "environment.srp_face=out_of_plane", "environment.srp_specular=0.3"]}
+
+
+def _params(env):
+    """Parameters of the consistent preset with the environment ``env`` (a key of ENVIRONMENTS; True/False: J2)."""
+    env = {True: "j2", False: "spherical"}.get(env, env)
+    return to_params(sepipe.compose(["constants=consistent", *ENVIRONMENTS[env]]))
 
 
 def _state(n, scale_q=2e3, scale_v=2.0):
@@ -169,10 +180,10 @@ SYSTEMS = [free_assumed_modes, free_fem, control_anchor, control_counterweight, 
            planar_in_plane, planar_3d, planar_transit]
 
 
-@pytest.mark.parametrize("j2", [False, True], ids=["spherical", "j2"])
+@pytest.mark.parametrize("env", list(ENVIRONMENTS))
 @pytest.mark.parametrize("system", SYSTEMS, ids=lambda f: f.__name__)
-def test_compiled_path_equals_the_python_reference(system, j2):
-    fast, ref, blocks = system(_params(j2))
+def test_compiled_path_equals_the_python_reference(system, env):
+    fast, ref, blocks = system(_params(env))
     assert fast.shape == ref.shape
     _close(fast, ref, blocks)
 
@@ -186,3 +197,19 @@ def test_the_j2_force_reaches_the_compiled_path(system):
     fast1, _, _ = system(_params(True))
     acc = blocks[1]
     assert np.max(np.abs(fast1[acc] - fast0[acc])) > 1e-6 * np.max(np.abs(fast0[acc]))
+
+
+@pytest.mark.parametrize("system", SYSTEMS, ids=lambda f: f.__name__)
+def test_the_pressure_reaches_every_path_alike(system):
+    """Sunlight's pressure changes the accelerations of the same (far from equilibrium) state by more than 1e-8 of
+    their scale, 1e4 times the paths' agreement, and by the same amount on the compiled path and in the Python
+    reference (to 2 TOL of the accelerations' scale, what the agreement of the totals allows)."""
+    state = RNG.bit_generator.state
+    fast0, ref0, blocks = system(_params("spherical"))
+    RNG.bit_generator.state = state
+    fast1, ref1, _ = system(_params("srp"))
+    acc = blocks[1]
+    scale = np.max(np.abs(ref0[acc]))
+    d_fast, d_ref = fast1[acc] - fast0[acc], ref1[acc] - ref0[acc]
+    assert np.max(np.abs(d_ref)) > 1e-8 * scale
+    assert np.max(np.abs(d_fast - d_ref)) <= 2 * TOL * scale

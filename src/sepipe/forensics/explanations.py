@@ -101,7 +101,7 @@ def stiffen_upper(model: Model, factor: float, design_tension: bool = True) -> M
     """
     c = model.c_el.copy()
     c[_upper_samples(model)] *= factor
-    out = Model(params=model.params, method=model.method, coord_names=model.coord_names, w=model.w,
+    out = Model(params=model.params, method=model.method, coord_names=model.coord_names, w=model.w, wa=model.wa,
                 r0=model.r0, J=model.J, inertial=model.inertial, c_el=c, D=model.D, probes=model.probes,
                 fields=model.fields, xi=model.xi)
     if design_tension:
@@ -119,7 +119,7 @@ def rigid_upper(model: Model) -> Model:
     _upper_samples(model)
     n = model.n // 2
     return Model(params=model.params, method=model.method + "_rigid_upper", coord_names=model.coord_names[:n],
-                 w=model.w, r0=model.r0, J=np.ascontiguousarray(model.J[:, :n]), inertial=model.inertial,
+                 w=model.w, wa=model.wa, r0=model.r0, J=np.ascontiguousarray(model.J[:, :n]), inertial=model.inertial,
                  c_el=model.c_el, D=np.ascontiguousarray(model.D[:, :n]),
                  probes={k: v[:n] for k, v in model.probes.items()},
                  fields={k: v[:, :n] for k, v in model.fields.items()}, xi=model.xi)

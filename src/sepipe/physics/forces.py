@@ -21,6 +21,12 @@ The forces (each a group of functions below, summed by the field functions at th
   rotating frame, time-dependent (:mod:`sepipe.physics.thirdbody`: the exact form, its potential and the
   bodies' positions packed at the end of ``fp``; slot ``tide`` holds where that block starts, 0 = off).
 
+One surface force (per unit AREA, N/m^2, not per unit mass): sunlight's pressure on the ribbon's face
+(``environment.solar_pressure``, :mod:`sepipe.physics.solarpressure`; slot ``srp`` holds where its block starts,
+0 = off). It is not part of the body-force functions: the models multiply :func:`pressure3` (or, on the x
+axis, :func:`pressure_radial`) by their area weights ``wa`` (quadrature weight x width, m^2) and add it to
+``w f``; :func:`radial_loads` and :func:`loads3` are those sums for the Python references.
+
 The statics, the linear modes and the design evaluate the field at t = 0: with the tides on, the equilibrium
 and the modes are those of the tide at the run's start (the epoch), frozen; :func:`static` gives the field
 without the time-dependent forces (what the design uses).
@@ -36,32 +42,46 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from . import thirdbody
+from . import solarpressure, thirdbody
 
 # J2 of the Earth and its reference radius: EGM2008 (Pavlis et al. 2012), J2 = -sqrt(5) C20
 J2_EARTH = 1.08262668e-3
 J2_RADIUS = 6378136.3  # m
 
 # Slots of the packed field vector ``fp``: one per parameter of the forces above.
-LAYOUT = ("Omega", "Omega2", "mu", "k_j2", "tide")
-OMEGA, OMEGA2, MU, K_J2, TIDE = range(len(LAYOUT))
+LAYOUT = ("Omega", "Omega2", "mu", "k_j2", "tide", "srp")
+OMEGA, OMEGA2, MU, K_J2, TIDE, SRP = range(len(LAYOUT))
 
 
-def field(Omega: float, mu: float, j2: float = 0.0, j2_radius: float = J2_RADIUS, tide=None) -> np.ndarray:
+def field(Omega: float, mu: float, j2: float = 0.0, j2_radius: float = J2_RADIUS, tide=None, srp=None) -> np.ndarray:
     """The packed field vector ``fp`` (see :data:`LAYOUT`): spin rate Omega (rad/s), its square, GM mu (m^3/s^2),
     the J2 factor k = 3/2 J2 mu Re^2 (m^5/s^2; 0 switches the term off) and, with ``tide`` (the vector of
-    :func:`sepipe.physics.thirdbody.pack`), the third bodies appended, slot ``tide`` pointing at them."""
-    head = np.array([Omega, Omega**2, mu, 1.5 * j2 * mu * j2_radius**2, 0.0])
+    :func:`sepipe.physics.thirdbody.pack`), the third bodies appended, slot ``tide`` pointing at them when a body
+    has a GM (a table of GMs 0 is only the Sun's position for the pressure). With ``srp`` (the block of
+    :func:`sepipe.physics.solarpressure.pack`, which needs ``tide``'s table) the pressure's block follows, slot
+    ``srp`` pointing at it and its ``table`` slot at the third-body block."""
+    head = np.array([Omega, Omega**2, mu, 1.5 * j2 * mu * j2_radius**2, 0.0, 0.0])
     if tide is None:
+        if srp is not None:
+            raise ValueError("field: the sunlight pressure needs the Sun's table (tide)")
         return head
-    head[TIDE] = head.size
-    return np.concatenate([head, np.asarray(tide, dtype=float)])
+    tide = np.asarray(tide, dtype=float)
+    parts = [head, tide]
+    if tide[thirdbody.GMM] != 0.0 or tide[thirdbody.GMS] != 0.0:
+        head[TIDE] = head.size
+    if srp is not None:
+        block = np.array(srp, dtype=float)
+        block[solarpressure.TABLE] = head.size
+        head[SRP] = head.size + tide.size
+        parts.append(block)
+    return np.concatenate(parts)
 
 
 def static(fp) -> np.ndarray:
-    """A copy of ``fp`` without its time-dependent forces (the tides): the field the design is made for."""
+    """A copy of ``fp`` without its time-dependent forces (the tides, sunlight): the field the design is made for."""
     out = np.array(fp, dtype=float)
     out[TIDE] = 0.0
+    out[SRP] = 0.0
     return out
 
 
@@ -174,6 +194,23 @@ def potential3_change(x0, dx, y, z, t, fp):
     return u
 
 
+# --- the surface force: sunlight's pressure per unit area (N/m^2), 0 when off ------------------------------
+@numba.njit(cache=True)
+def pressure3(x, y, z, t, fp):
+    """Sunlight's force per unit area of the face at (x, y, z), time t (N/m^2); (0, 0, 0) when off."""
+    if fp[SRP] == 0.0:
+        return 0.0, 0.0, 0.0
+    return solarpressure.pressure(x, y, z, t, fp, int(fp[SRP]))
+
+
+@numba.njit(cache=True)
+def pressure_radial(r, t, fp):
+    """The outward (x) component of :func:`pressure3` at radius r on the equatorial x axis (N/m^2)."""
+    if fp[SRP] == 0.0:
+        return 0.0
+    return solarpressure.pressure(r, 0.0, 0.0, t, fp, int(fp[SRP]))[0]
+
+
 # --- vectorised forms for the Python references (the same scalar functions, elementwise) --------------------
 @numba.njit(cache=True)
 def radial_v(r, t, fp):
@@ -238,6 +275,41 @@ def potential3_change_v(x0, dx, y, z, t, fp):
     return out
 
 
+@numba.njit(cache=True)
+def pressure_radial_v(r, t, fp):
+    """:func:`pressure_radial` at every radius of ``r`` (N/m^2)."""
+    out = np.empty(r.size)
+    for i in range(r.size):
+        out[i] = pressure_radial(r[i], t, fp)
+    return out
+
+
+@numba.njit(cache=True)
+def pressure3_v(pos, t, fp):
+    """:func:`pressure3` at the points ``pos`` (3, P): (3, P) (N/m^2)."""
+    out = np.empty(pos.shape)
+    for i in range(pos.shape[1]):
+        out[0, i], out[1, i], out[2, i] = pressure3(pos[0, i], pos[1, i], pos[2, i], t, fp)
+    return out
+
+
+def radial_loads(w, wa, r, t, fp):
+    """The force on each point of the x axis (N): w f(r) + wa P_x(r) (the pressure's term only when it is on, so
+    the sum is w f(r) bit for bit without it); w mass weights (kg), wa area weights (m^2)."""
+    f = w * radial_v(r, t, fp)
+    if fp[SRP] != 0.0:
+        f = f + wa * pressure_radial_v(r, t, fp)
+    return f
+
+
+def loads3(w, wa, pos, t, fp):
+    """The force on each point at ``pos`` (3, P): w g(pos) + wa P(pos) (N), as :func:`radial_loads`."""
+    f = w * accel3_v(pos, t, fp)
+    if fp[SRP] != 0.0:
+        f = f + wa * pressure3_v(pos, t, fp)
+    return f
+
+
 def j2_geo_radius(fp) -> float:
     """Radius of the equatorial synchronous orbit with J2, the root of f(r) = 0 (m); closed form to first order
     in J2: r_G (1 + k / (3 mu r_G^2)) with r_G = (mu / Omega^2)^(1/3)."""
@@ -251,4 +323,5 @@ def j2_geo_radius(fp) -> float:
 __all__ = ["LAYOUT", "J2_EARTH", "J2_RADIUS", "field", "static", "describe", "radial", "radial_gradient", "potential",
            "potential_slope", "lateral_gradients", "accel3", "potential3_change", "radial_v", "radial_gradient_v",
            "potential_v", "potential_slope_v", "lateral_gradients_v", "accel3_v", "potential3_change_v",
+           "pressure3", "pressure_radial", "pressure_radial_v", "pressure3_v", "radial_loads", "loads3",
            "j2_geo_radius"]

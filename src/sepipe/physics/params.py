@@ -33,7 +33,11 @@ class Params:
     j2, j2_radius : Earth's J2 zonal coefficient (-; 0 = a spherical Earth, the thesis) and its reference
         radius (m); the force field :attr:`field` carries them (:mod:`sepipe.physics.forces`).
     tide : the Moon's and the Sun's third-body block of the field (:func:`sepipe.physics.thirdbody.pack`: GMs,
-        the frame's angle, the bodies' table), or None (no tides, the thesis).
+        the frame's angle, the bodies' table), or None (no tides, the thesis); with ``srp`` on and no tide, the
+        same block with both GMs 0 (the Sun's position only).
+    width : the ribbon's width (m): the area weights of the surface force (sunlight's pressure) are quadrature
+        weight x width.
+    srp : sunlight pressure's block of the field (:func:`sepipe.physics.solarpressure.pack`), or None (off).
     """
 
     R: float
@@ -55,6 +59,8 @@ class Params:
     j2: float = 0.0
     j2_radius: float = 6378136.3
     tide: object = field(default=None, compare=False, repr=False)
+    width: float = 1.0
+    srp: object = field(default=None, compare=False, repr=False)
 
     @cached_property
     def field(self):
@@ -62,7 +68,7 @@ class Params:
         Params; only the tides' memo slots are ever written, by the field functions)."""
         from .forces import field as _field
 
-        return _field(self.Omega, self.mu, self.j2, self.j2_radius, self.tide)
+        return _field(self.Omega, self.mu, self.j2, self.j2_radius, self.tide, self.srp)
 
     @property
     def sigma(self) -> float:

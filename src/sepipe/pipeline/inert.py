@@ -25,6 +25,7 @@ STATIC_CLIMBER_ONLY = ("climber.position_km",)
 ACTUATOR_ONLY = ("control.law", "control.gain", "control.max_stroke_km", "control.max_rate_m_s",
                  "control.delay_s", "control.centering_h")
 OFFSET_ONLY = ("sim.initial_shape",)
+SOLAR_PRESSURE_ONLY = ("ribbon.width_m", "environment.srp_face", "environment.srp_specular", "environment.srp_diffuse")
 
 
 @functools.lru_cache(maxsize=1)
@@ -50,6 +51,8 @@ def inert(cfg: DictConfig) -> list[tuple[str, str]]:
         (ACTUATOR_ONLY, Actuator(cfg.control.actuator) is Actuator.none, "control.actuator=none"),
         (OFFSET_ONLY, cfg.sim.initial_station_offset_km == 0.0,
          "sim.initial_station_offset_km=0 (the shape of the initial offset)"),
+        (SOLAR_PRESSURE_ONLY, not bool((cfg.get("environment") or {}).get("solar_pressure", False)),
+         "environment.solar_pressure=false (the ribbon's face is read by sunlight's pressure only)"),
     ]
     found = []
     for keys, applies, why in rules:

@@ -61,14 +61,27 @@ def unstretched_length_km(cfg: DictConfig) -> float:
 
 
 def _tide(cfg: DictConfig):
-    """The tides' block of the force field (:mod:`sepipe.pipeline.ephemeris`), or None when both are off."""
+    """The tides' block of the force field (:mod:`sepipe.pipeline.ephemeris`), or None when both are off and
+    there is no sunlight pressure (which needs the Sun's table: then packed with both GMs 0)."""
     env = cfg.get("environment") or {}
-    if not (env.get("moon", False) or env.get("sun", False)):
+    if not (env.get("moon", False) or env.get("sun", False) or env.get("solar_pressure", False)):
         return None
     from . import ephemeris
 
     return ephemeris.tide_block(env.epoch, float(env.longitude_deg), cfg.sim.duration_h * HOUR,
                                 bool(env.moon), bool(env.sun))
+
+
+def _srp(cfg: DictConfig, R: float):
+    """Sunlight pressure's block of the force field (:func:`sepipe.physics.solarpressure.pack`), or None (off);
+    the shadow's Earth radius is the case's ``constants.earth_radius_km``."""
+    env = cfg.get("environment") or {}
+    if not env.get("solar_pressure", False):
+        return None
+    from ..physics import solarpressure
+    from .schema import Face
+
+    return solarpressure.pack(float(env.srp_specular), float(env.srp_diffuse), Face(env.srp_face).value, R)
 
 
 def to_params(cfg: DictConfig) -> Params:
@@ -82,6 +95,7 @@ def to_params(cfg: DictConfig) -> Params:
     static = Motion(cfg.climber.motion) is Motion.static
     p = Params(**b, m_s=cfg.station.mass_t * TONNE, m_c=0.0, m_e=cfg.climber.mass_kg if static else 0.0,
                d_e=cfg.climber.position_km * KM, climber_inertia=bool(cfg.climber.radial_inertia),
-               j2=forces.J2_EARTH if env.get("j2", False) else 0.0, j2_radius=forces.J2_RADIUS, tide=_tide(cfg))
+               j2=forces.J2_EARTH if env.get("j2", False) else 0.0, j2_radius=forces.J2_RADIUS, tide=_tide(cfg),
+               width=float(cfg.ribbon.get("width_m", 1.0)), srp=_srp(cfg, b["R"]))
     m_c = design.counterweight_mass(p) if cfg.counterweight.mass_t is None else cfg.counterweight.mass_t * TONNE
     return p.with_(m_c=m_c * cfg.counterweight.scale)

@@ -58,6 +58,12 @@ class ControlLaw(str, Enum):
     tension = "tension"  # winch velocity from the tension where it acts over the wave impedance (AC5)
 
 
+class Face(str, Enum):
+    """Which way the flat ribbon's face looks in the reference state (the normal of the sunlit face)."""
+    along_track = "along_track"  # normal east-west: the face takes the Sun each morning and evening, all year
+    out_of_plane = "out_of_plane"  # normal north-south: lit only by the Sun's declination (0 at the equinoxes)
+
+
 class Initial(str, Enum):
     rest = "rest"  # q = 0, qdot = 0 (thesis 4.1)
     equilibrium = "equilibrium"  # q = q*, the static solution
@@ -87,6 +93,11 @@ class RibbonConfig:
     length_km: float = 100000.0  # stretched total length L
     lower_length_km: Optional[float] = None  # null: eq. 2.15
     upper_length_km: Optional[float] = None  # null: eq. 2.16
+    # the flat ribbon's width (m), read only by the surface force (environment.solar_pressure): area weights are
+    # quadrature weight x width. 1 m: Edwards' design studies (Edwards 2000, NIAC phase I report; Edwards and
+    # Westling, The Space Elevator, 2003) take a ribbon about a metre wide (his "three feet wide"); the
+    # pressure per unit mass, P w / (gamma A(s)), scales linearly with it
+    width_m: float = 1.0
 
 
 @dataclass
@@ -182,6 +193,20 @@ class EnvironmentConfig:
     # the instant of the run's t = 0 (ISO 8601, UTC): fixed, so runs are reproducible; within DE421's span
     epoch: str = "2030-01-01T00:00:00"
     longitude_deg: float = 0.0  # the anchor's longitude east (deg): sets the tides' phases, not their amplitudes
+    # sunlight's pressure on the flat ribbon (sepipe.physics.solarpressure): a surface force, per unit area, on
+    # ribbon.width_m; flat plate (Montenbruck and Gill 2000, eq. 3.75), 1361 W/m^2 at 1 AU (Kopp and Lean
+    # 2011), the Earth's conical shadow; the Sun from the tides' DE421 table (the same epoch and longitude)
+    solar_pressure: bool = False
+    # the face's normal in the reference state. along_track (default): the face meets the Sun every morning
+    # and evening all year (the larger load of the two, and the one with a radial part every day);
+    # out_of_plane: lit only through the Sun's declination, nothing at the equinoxes
+    srp_face: Face = Face.along_track
+    # reflectivities of the face (-), each in [0, 1], their sum <= 1 (the rest is absorbed). A carbon-nanotube
+    # ribbon is very black: 0 specular and 0.1 diffuse, a round value for a carbon-fibre-like surface of solar
+    # absorptance about 0.9 (an aligned nanotube forest is far blacker, reflectance ~5e-4, Yang et al. 2008,
+    # Nano Letters 8, 446); the force changes by at most a factor 2 over the whole range
+    srp_specular: float = 0.0
+    srp_diffuse: float = 0.1
 
 
 @dataclass

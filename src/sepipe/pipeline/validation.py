@@ -103,12 +103,41 @@ def validate_environment(cfg: DictConfig) -> None:
     for the whole run."""
     env = cfg.environment
     _check("environment.longitude_deg", env.longitude_deg, -180.0, 360.0)
-    if env.moon or env.sun:
+    _check("ribbon.width_m", cfg.ribbon.width_m, 0.0, 1.0e3, lo_open=True)
+    if env.solar_pressure:
+        validate_solar_pressure(cfg)
+    if env.moon or env.sun or env.solar_pressure:
         from . import ephemeris
 
         why = ephemeris.epoch_error(env.epoch, cfg.sim.duration_h * 3600.0)
         if why is not None:
             raise ValueError(why)
+
+
+def validate_solar_pressure(cfg: DictConfig) -> None:
+    """Reflectivities in [0, 1] summing to at most 1; and no run whose model cannot feel the force at all.
+
+    The plate's force is -P cos(theta) [(1 - rho_s) e + 2 (rho_s cos(theta) + rho_d / 3) n]; its part along the
+    normal n is lateral for both faces, so a radial model feels only (1 - rho_s) e_x. Refused: a radial model
+    with srp_specular = 1 (a perfect mirror: the force lies along the normal, with no radial part at all), and
+    an in-plane planar model (model.out_of_plane=false) with srp_face=out_of_plane and srp_specular = 1 (the
+    force is then north-south only, out of the model's plane). Either run would silently be the run without
+    sunlight. A radial model with a face whose force also has lateral parts is fine: it takes the radial part."""
+    env, m = cfg.environment, cfg.model
+    _check("environment.srp_specular", env.srp_specular, 0.0, 1.0)
+    _check("environment.srp_diffuse", env.srp_diffuse, 0.0, 1.0)
+    if env.srp_specular + env.srp_diffuse > 1.0:
+        raise ValueError("environment.srp_diffuse: environment.srp_specular + srp_diffuse must be <= 1 "
+                         f"(got {env.srp_specular:g} + {env.srp_diffuse:g})")
+    from .schema import Face
+
+    planar = Dynamics(m.dynamics) is Dynamics.planar
+    if env.srp_specular == 1.0 and not planar:
+        raise ValueError("environment.srp_specular: 1 (a mirror) pushes only along the face's normal, which a radial "
+                         "model (model.dynamics=longitudinal) does not feel; use model.dynamics=planar")
+    if env.srp_specular == 1.0 and planar and not m.out_of_plane and Face(env.srp_face) is Face.out_of_plane:
+        raise ValueError("environment.srp_face: out_of_plane with srp_specular=1 pushes only north-south, which "
+                         "the in-plane model does not feel; set model.out_of_plane=true")
 
 
 def derive(cfg: DictConfig) -> None:

@@ -130,7 +130,7 @@ class ActuatorSystem:
         self.e, self.S = model.J.T @ wfp, float(wfp.sum())
         self.H = model.stiffness(self.q_ref)
         self.Z = impedance(p, 0.0 if site == "anchor" else p.L0)
-        self.F0 = -float(np.sum(model.w * self.shift * forces.radial_v(r, 0.0, self.fp)))
+        self.F0 = -float(np.sum(self.shift * forces.radial_loads(model.w, model.wa, r, 0.0, self.fp)))
         self.static_rise = self.S + float(self.e @ np.linalg.solve(self.H, self.e))  # N/m
         self.n = n
         self.set_gain(feedback.gain)
@@ -165,7 +165,7 @@ class ActuatorSystem:
         """Generalized forces of the ribbon on (q, b) without the actuator (N), eqs. (AC2-AC3)."""
         m = self.model
         r = m.r0 + self.shift * b + m.J @ q
-        wf = m.w * forces.radial_v(r, t, self.fp)
+        wf = forces.radial_loads(m.w, m.wa, r, t, self.fp)
         return np.append(m.J.T @ wf - m.g_el - m.K @ q, (self.shift * wf).sum())
 
     def forces(self, q, b):
@@ -272,7 +272,7 @@ def compiled_args(system: ActuatorSystem) -> tuple:
     Minv = sla.cho_solve(system.cho, np.eye(system.n + 1))
     law = np.array([system.F0, system.kappa, system.c, fb.max_rate_m_s, fb.max_stroke_m,
                     STROKE_ZONE * fb.max_stroke_m, system.lags / fb.delay_s if system.lags else 0.0])
-    return (c(m.r0), c(m.J), c(m.w), c(system.shift), c(m.K), c(m.g_el), c(Minv), c(system.alpha),
+    return (c(m.r0), c(m.J), c(m.w), c(m.wa), c(system.shift), c(m.K), c(m.g_el), c(Minv), c(system.alpha),
             system.fp, law, system.lags)
 
 

@@ -47,7 +47,7 @@ def augmented_model(model: Model, shift: np.ndarray, site: str) -> Model:
     probes = {k: np.append(v, adds(k)) for k, v in model.probes.items()}
     fields = {k: np.hstack([v, np.full((v.shape[0], 1), adds(k) if k == "lower" else 0.0)])
               for k, v in model.fields.items()}
-    return Model(params=model.params, method=model.method, coord_names=[*model.coord_names, "b"], w=model.w,
+    return Model(params=model.params, method=model.method, coord_names=[*model.coord_names, "b"], w=model.w, wa=model.wa,
                  r0=model.r0, J=np.hstack([np.asarray(model.J), shift[:, None]]), inertial=model.inertial,
                  c_el=model.c_el, D=np.hstack([np.asarray(model.D), np.zeros((model.D.shape[0], 1))]),
                  probes=probes, fields=fields, xi=model.xi)
@@ -100,7 +100,7 @@ class ControlledTransit(TransitSystem):
         q = solve_equilibrium(parked, q_guess).q
         r = parked.r0 + parked.J @ q
         shift = np.concatenate([self.act.shift, np.full(len(positions), 1.0 if self.act.site == "anchor" else 0.0)])
-        return float(np.sum(shift * parked.w * forces.radial_v(r, 0.0, self.fp))), q
+        return float(np.sum(shift * forces.radial_loads(parked.w, parked.wa, r, 0.0, self.fp))), q
 
     def _reference_table(self):
         self.T0 = -self.act.F0

@@ -16,16 +16,19 @@ from .. import forces
 
 
 @numba.njit(cache=True)
-def rhs_inplace(dy, t, y, r0, J, w, shift, K, g_el, Minv, alpha, fp, law, lags):
+def rhs_inplace(dy, t, y, r0, J, w, wa, shift, K, g_el, Minv, alpha, fp, law, lags):
     """y' into ``dy``: (qdot, bdot, accelerations, sensor rates, F bdot)."""
     n = g_el.size
     n1 = n + 1
     q = y[:n].copy()
     b, bdot = y[n], y[n1 + n]
-    wf = J @ q  # r = r0 + shift b + J q, then wf = w f(r): numpy's steps in one loop
+    wf = J @ q  # r = r0 + shift b + J q, then wf = w f(r) (+ wa P(r)): numpy's steps in one loop
+    srp = fp[forces.SRP] != 0.0
     for p in range(wf.size):
         rp = (r0[p] + shift[p] * b) + wf[p]
         wf[p] = w[p] * forces.radial(rp, t, fp)
+        if srp:
+            wf[p] += wa[p] * forces.pressure_radial(rp, t, fp)
     Q = np.empty(n1)
     Q[:n] = J.T @ wf
     Kq = K @ q

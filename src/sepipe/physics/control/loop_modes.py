@@ -86,7 +86,7 @@ def augmented(model: Model, site: str) -> Model:
     else:
         J = np.hstack([model.J, s[:, None]])
         D = np.hstack([model.D, np.zeros((model.D.shape[0], 1))])
-    return Model(params=model.params, method=model.method, coord_names=[*model.coord_names, "b"], w=model.w,
+    return Model(params=model.params, method=model.method, coord_names=[*model.coord_names, "b"], w=model.w, wa=model.wa,
                  r0=model.r0, J=J, inertial=model.inertial, c_el=model.c_el, D=D, probes={}, fields={},
                  xi=model.xi)
 

@@ -67,17 +67,20 @@ def build(p: Params, n_modes: int, n_quad: int | None = None, n_xi: int = 41, up
 
     s1 = xg * p.L01
     s2 = xg * p.L02
-    rows, w, r0, inertial = [], [], [], []
+    rows, w, wa, r0, inertial = [], [], [], [], []
 
-    def add(J, mass, radius, inert=True):
+    def add(J, mass, radius, inert=True, area=0.0):
         rows.append(np.atleast_2d(J)); w.append(np.atleast_1d(mass)); r0.append(np.atleast_1d(radius))
         inertial.append(np.full(np.atleast_1d(mass).shape, inert))
+        wa.append(np.broadcast_to(np.asarray(area, dtype=float), np.atleast_1d(mass).shape))
 
-    # lower ribbon (3.7), station (3.8), upper ribbon (3.9), counterweight (3.10)
-    add(np.hstack([low.values(xg, N), zeros]), design.linear_density(p, s1) * wg * p.L01, p.R + s1 * one)
+    # lower ribbon (3.7), station (3.8), upper ribbon (3.9), counterweight (3.10); the ribbon's points carry
+    # area weights (quadrature weight x width, m^2) for the surface force, the point masses none
+    add(np.hstack([low.values(xg, N), zeros]), design.linear_density(p, s1) * wg * p.L01, p.R + s1 * one,
+        area=wg * p.L01 * p.width)
     add(np.hstack([end, np.zeros(N)]), p.m_s, p.R + p.L01 * one)
     add(np.hstack([np.tile(end, (xg.size, 1)), up.values(xg, N, upper_first)]),
-        design.linear_density(p, p.L01 + s2) * wg * p.L02, p.R + (p.L01 + s2) * one)
+        design.linear_density(p, p.L01 + s2) * wg * p.L02, p.R + (p.L01 + s2) * one, area=wg * p.L02 * p.width)
     add(np.hstack([end, end2]), p.m_c, p.R + p.L0 * one)
     if p.m_e > 0.0:  # climber (3.6), on the lower or (future-work option) the upper ribbon
         add(climber_row(p, N, upper_first, basis), p.m_e, p.R + p.d_e * one, p.climber_inertia)
@@ -102,7 +105,8 @@ def build(p: Params, n_modes: int, n_quad: int | None = None, n_xi: int = 41, up
     names = [f"a{i}" for i in range(1, N + 1)] + [f"b{j}" for j in range(upper_first, upper_first + N)]
     return Model(params=p, method="assumed_modes", coord_names=names,
                  w=np.concatenate(w), r0=np.concatenate(r0), J=np.vstack(rows),
-                 inertial=np.concatenate(inertial), c_el=c_el, D=D, probes=probes, fields=fields, xi=xi)
+                 inertial=np.concatenate(inertial), c_el=c_el, D=D, probes=probes, fields=fields, xi=xi,
+                 wa=np.concatenate(wa))
 
 
 def climber_row(p: Params, N: int, upper_first: int = 1, basis: str = "sine") -> np.ndarray:

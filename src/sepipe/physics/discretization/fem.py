@@ -53,13 +53,14 @@ def build(p: Params, n_elements: int, n_xi: int = 41) -> Model:
     cw = interpolation([p.L0], grid)
     blocks = [J_rib, station, cw]
     w = [design.linear_density(p, Sg) * wg, [p.m_s], [p.m_c]]
+    wa = [wg * p.width, [0.0], [0.0]]  # area weights (m^2) of the surface force: the ribbon's points only
     r0 = [p.R + Sg * one, [p.R + p.L01 * one], [p.R + p.L0 * one]]
     inertial = [np.ones(n_ribbon, bool), [True], [True]]
     probes = {"station": _dense(station), "counterweight": _dense(cw)}
     probes["upper"] = probes["counterweight"] - probes["station"]
     if p.m_e > 0.0:
         climber = interpolation([p.d_e], grid)
-        blocks.append(climber); w.append([p.m_e]); r0.append([p.R + p.d_e * one])
+        blocks.append(climber); w.append([p.m_e]); wa.append([0.0]); r0.append([p.R + p.d_e * one])
         inertial.append([p.climber_inertia]); probes["climber"] = _dense(climber)
 
     xi = np.linspace(0.0, 1.0, n_xi)
@@ -71,7 +72,8 @@ def build(p: Params, n_elements: int, n_xi: int = 41) -> Model:
                  r0=np.concatenate([np.asarray(x, float) for x in r0]),
                  J=sp.vstack(blocks).tocsr(), inertial=np.concatenate([np.asarray(x, bool) for x in inertial]),
                  c_el=p.E * design.area(p, Sg) * wg, D=interpolation(Sg, grid, slope=True),
-                 probes=probes, fields={"lower": lower_f, "upper": upper_f}, xi=xi)
+                 probes=probes, fields={"lower": lower_f, "upper": upper_f}, xi=xi,
+                 wa=np.concatenate([np.asarray(x, float) for x in wa]))
 
 
 def _dense(row: sp.csr_matrix) -> np.ndarray:

@@ -4,6 +4,8 @@ Every discretization (assumed modes, finite elements) reduces the continuum to
 
 * mass points p (ribbon quadrature points, station, counterweight, climber) with mass w_p (kg) whose
   radius is affine in the generalized coordinates, r_p = r0_p + J_p . q (m), eqs. (3.6)-(3.10);
+* area weights wa_p = quadrature weight x ribbon width (m^2) of the same points, 0 for point masses: the
+  surface force (sunlight's pressure, N/m^2, :func:`sepipe.physics.forces.pressure_radial`) acts on them;
 * elastic sample points e with weight c_e = E A(s_e) ds_e (N m) and strain eps_e = eps0 + D_e . q,
   eq. (3.27)-(3.29).
 
@@ -14,8 +16,10 @@ The energies then are (SI, rotating frame, radial motion only)
     V_cent = sum_p w_p (-1/2 Omega^2 r_p^2),   the Omega r j part of (3.11)-(3.15)
     V_el   = 1/2 sum_e c_e eps_e^2 = 1/2 q^T K q + g^T q + const,                     (3.27)
 
-and Lagrange's equations (3.31)-(3.32) give  M qddot = Q(q) = J^T [w f(r)] - g - K q, with the body force per unit
-mass f(r) = Omega^2 r - mu/r^2 (+ any force of :mod:`sepipe.physics.forces` that the case switches on).
+and Lagrange's equations (3.31)-(3.32) give  M qddot = Q(q) = J^T [w f(r) + wa P(r, t)] - g - K q, with the body
+force per unit mass f(r) = Omega^2 r - mu/r^2 (+ any force of :mod:`sepipe.physics.forces` that the case switches
+on) and the surface force per unit area P (0 unless sunlight's pressure is on; not conservative, so it has no
+term in V: the energy changes by its work).
 ``J_in`` holds the rows of the points that carry radial inertia: all of them except the climber when its
 inertia is switched off, as in the thesis (eq. 3.11 gives the climber no radial velocity).
 """
@@ -46,11 +50,15 @@ class Model:
     probes: dict[str, np.ndarray]  # name -> (n,) row: displacement of a named point (m per unit q)
     fields: dict[str, np.ndarray]  # "lower"/"upper" -> (n_xi, n) displacement along xi
     xi: np.ndarray
+    wa: np.ndarray | None = None  # (P,) m^2, area weights of the surface force; None: zeros (point masses only)
     M: np.ndarray | sp.csc_matrix = field(init=False)
     K: np.ndarray | sp.csc_matrix = field(init=False)
     g_el: np.ndarray = field(init=False)
 
     def __post_init__(self):
+        self.wa = np.zeros(self.w.size) if self.wa is None else np.asarray(self.wa, dtype=float)
+        if self.wa.shape != self.w.shape:
+            raise ValueError(f"wa: one area weight per mass point ({self.w.size}), got {self.wa.shape}")
         Jin = self.J[self.inertial]
         self.M = _gram(Jin, self.w[self.inertial])
         self.K = _gram(self.D, self.c_el)
@@ -77,8 +85,14 @@ class Model:
     def generalized_force(self, q, t: float = 0.0):
         """Q(q) = -dV/dq (N per unit q), the one nonlinear function of the model."""
         r = self.radii(q)
-        f = self.w * forces.radial_v(r, t, self.field)
+        f = forces.radial_loads(self.w, self.wa, r, t, self.field)
         return self.J.T @ f - self.g_el - self.K @ q
+
+    def surface_power(self, q, qdot, t: float = 0.0) -> float:
+        """The surface force's power sum_p wa_p P(r_p, t) rdot_p (W): what the energy changes by."""
+        if self.field[forces.SRP] == 0.0:
+            return 0.0
+        return float(np.sum(self.wa * forces.pressure_radial_v(self.radii(q), t, self.field) * (self.J @ qdot)))
 
     def stiffness(self, q, t: float = 0.0):
         """Hessian of the potential, H(q) = K - J^T diag(w df/dr) J (N/m), df/dr = Omega^2 + 2 mu / r^3 (+ ...)."""

@@ -37,7 +37,7 @@ def make_rhs(model: Model, loads: tuple[Load, ...] = ()):
     """
     n = model.n
     fp = model.field
-    r0, w, J = model.r0, model.w, model.J
+    r0, w, wa, J = model.r0, model.w, model.wa, model.J
     if model.sparse:
         lu = spla.splu(model.M.tocsc())
         solve = lu.solve
@@ -53,9 +53,9 @@ def make_rhs(model: Model, loads: tuple[Load, ...] = ()):
 
         def accel(t, q):
             if not loads:  # the same sums in one compiled call (kernels.fem_force)
-                return solve(fem_force(t, q, r0, w, fp, g, *csr))
+                return solve(fem_force(t, q, r0, w, wa, fp, g, *csr))
             r = r0 + Jx(q)
-            Q = JTx(w * forces.radial_v(r, t, fp)) - g - Kx(q)
+            Q = JTx(forces.radial_loads(w, wa, r, t, fp)) - g - Kx(q)
             for load in loads:
                 Q = Q + load(t, q)
             return solve(Q)
@@ -67,7 +67,7 @@ def make_rhs(model: Model, loads: tuple[Load, ...] = ()):
 
         def accel(t, q):
             r = r0 + J @ q
-            a = A @ (w * forces.radial_v(r, t, fp)) - b - C @ q
+            a = A @ forces.radial_loads(w, wa, r, t, fp) - b - C @ q
             for load in loads:
                 a = a + sla.cho_solve(cho, load(t, q))
             return a
@@ -118,7 +118,7 @@ def _compiled_args(model: Model):
     b = sla.cho_solve(cho, model.g_el)
     C = np.ascontiguousarray(sla.cho_solve(cho, model.K))
     return (np.ascontiguousarray(model.r0), np.ascontiguousarray(model.J), np.ascontiguousarray(model.w),
-            A, b, C, model.field)
+            np.ascontiguousarray(model.wa), A, b, C, model.field)
 
 
 def _integrate_cyrk(model: Model, y0, duration_s, t_eval, rtol, atol) -> Trajectory:

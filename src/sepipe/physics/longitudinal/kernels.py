@@ -1,7 +1,8 @@
 """Compiled right-hand side for the fast integration path (numba, cached on disk), used by CyRK.
 
-Same equations as :func:`sepipe.physics.longitudinal.integrate.make_rhs`: qddot = (M^-1 J^T) (w f(r)) - M^-1 g - (M^-1 K) q with
-the body force f of :func:`sepipe.physics.forces.radial` (field ``fp``), r = r0 + J q (SI units). The kernel takes no function arguments, so numba
+Same equations as :func:`sepipe.physics.longitudinal.integrate.make_rhs`: qddot = (M^-1 J^T) (w f(r) + wa P(r)) - M^-1 g
+- (M^-1 K) q with the body force f of :func:`sepipe.physics.forces.radial` (field ``fp``) and the surface force P of
+:func:`sepipe.physics.forces.pressure_radial` on the area weights wa (added only when it is on), r = r0 + J q (SI units). The kernel takes no function arguments, so numba
 caches it between processes (first compile a few seconds, later loads about 0.4 s). :func:`rhs_c` is the same
 kernel as a C callback (:mod:`sepipe.physics.runtime.cyrk_c`), which the integration uses. :func:`csr_matvec` is the
 sparse (FEM) right-hand side's matrix-vector product.
@@ -16,14 +17,17 @@ from .. import forces
 
 
 @numba.njit(cache=True)
-def rhs_inplace(dy, t, y, r0, J, w, A, b, C, fp):
+def rhs_inplace(dy, t, y, r0, J, w, wa, A, b, C, fp):
     """Write y' into ``dy`` for the state y = [q, qdot] (m, m/s)."""
     n = b.size
     q = y[:n]
     r = r0 + J @ q
     f = np.empty(r.size)
+    srp = fp[forces.SRP] != 0.0
     for p in range(r.size):
         f[p] = w[p] * forces.radial(r[p], t, fp)
+        if srp:
+            f[p] += wa[p] * forces.pressure_radial(r[p], t, fp)
     dy[:n] = y[n:]
     dy[n:] = A @ f - b - C @ q
 
@@ -51,14 +55,17 @@ def csr_matvec(indptr, indices, data, x):
 
 
 @numba.njit(cache=True)
-def fem_force(t, q, r0, w, fp, g, Jp, Ji, Jd, Tp, Ti, Td, Kp, Ki, Kd):
-    """Q(q) = J^T (w f(r)) - g - K q, r = r0 + J q, f of :func:`sepipe.physics.forces.radial`, of a sparse (FEM) model with J, J^T, K in CSR
+def fem_force(t, q, r0, w, wa, fp, g, Jp, Ji, Jd, Tp, Ti, Td, Kp, Ki, Kd):
+    """Q(q) = J^T (w f(r) + wa P(r)) - g - K q, r = r0 + J q, f of :func:`sepipe.physics.forces.radial`, of a sparse (FEM) model with J, J^T, K in CSR
     (indptr, indices, data): the three :func:`csr_matvec` products and numpy's elementwise steps in one call, the
     same values bit for bit as integrate.make_rhs's Python composition of them."""
     r = csr_matvec(Jp, Ji, Jd, q)
+    srp = fp[forces.SRP] != 0.0
     for p in range(r.size):
         rp = r0[p] + r[p]
         r[p] = w[p] * forces.radial(rp, t, fp)
+        if srp:
+            r[p] += wa[p] * forces.pressure_radial(rp, t, fp)
     Q = csr_matvec(Tp, Ti, Td, r)
     Kq = csr_matvec(Kp, Ki, Kd, q)
     for i in range(Q.size):

@@ -23,8 +23,9 @@ NF, FIELD = 4, 5  # geo[NF] = n_fields, geo[FIELD:] = fp
 
 
 @numba.njit(cache=True)
-def _forces(t, q, r0, J, w, D, cel, geo, nb, nf, Q):
-    """Q (nf, nb) = J^T [w g(r)] - D^T [N (a, b, c) / lambda] of the ribbon (P3) at q."""
+def _forces(t, q, r0, J, w, wa, D, cel, geo, nb, nf, Q):
+    """Q (nf, nb) = J^T [w g(r) + wa P(r)] - D^T [N (a, b, c) / lambda] of the ribbon (P3) at q; P the surface
+    force per unit area of :func:`sepipe.physics.forces.pressure3` (added only when it is on)."""
     one, fp = geo[3], geo[FIELD:]
     P = r0.size
     pos = np.zeros((3, P))
@@ -32,9 +33,15 @@ def _forces(t, q, r0, J, w, D, cel, geo, nb, nf, Q):
         pos[k] = J @ q[k * nb:(k + 1) * nb]
     pos[0] += r0
     f = np.empty((3, P))
+    srp = fp[forces.SRP] != 0.0
     for i in range(P):
         ax, ay, az = forces.accel3(pos[0, i], pos[1, i], pos[2, i], t, fp)
         f[0, i], f[1, i], f[2, i] = w[i] * ax, w[i] * ay, w[i] * az
+        if srp:
+            px, py, pz = forces.pressure3(pos[0, i], pos[1, i], pos[2, i], t, fp)
+            f[0, i] += wa[i] * px
+            f[1, i] += wa[i] * py
+            f[2, i] += wa[i] * pz
     E = cel.size
     s = np.zeros((3, E))
     for k in range(nf):
@@ -51,7 +58,7 @@ def _forces(t, q, r0, J, w, D, cel, geo, nb, nf, Q):
 
 
 @numba.njit(cache=True)
-def evaluate(t, y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, G, P, rad, F):
+def evaluate(t, y, r0, J, w, wa, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, G, P, rad, F):
     """qddot (P12), the drives' generalized force G_c (N), power P_c (W), radius |r_c| (m) and force along
     the ribbon F_c = G_c / |r_S| (N) at (t, y); written into qdd (n,) and G, P, rad, F (k,)."""
     L01, L02, R, one, fp = geo[0], geo[1], geo[2], geo[3], geo[FIELD:]
@@ -60,7 +67,7 @@ def evaluate(t, y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, 
     n, k = nf * nb, m.size
     q, qd = y[:n].copy(), y[n:2 * n].copy()
     Q = np.empty((nf, nb))
-    _forces(t, q, r0, J, w, D, cel, geo, nb, nf, Q)
+    _forces(t, q, r0, J, w, wa, D, cel, geo, nb, nf, Q)
     JT = np.empty((k, nb))
     rc, rS, rdot, ac, gc = np.zeros((3, k)), np.zeros((3, k)), np.zeros((3, k)), np.zeros((3, k)), np.zeros((3, k))
     vc = np.empty(k)
@@ -117,18 +124,18 @@ def evaluate(t, y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, 
 
 
 @numba.njit(cache=True)
-def rhs_inplace(dy, t, y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo):
+def rhs_inplace(dy, t, y, r0, J, w, wa, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo):
     """y' for y = (q, qdot, W) into ``dy``: (qdot, qddot, P)."""
     n, k = int(geo[NF]) * Minv.shape[0], m.size
     qdd, G, P, rad, F = np.empty(n), np.empty(k), np.empty(k), np.empty(k), np.empty(k)
-    evaluate(t, y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, G, P, rad, F)
+    evaluate(t, y, r0, J, w, wa, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, G, P, rad, F)
     dy[:n] = y[n:2 * n]
     dy[n:2 * n] = qdd
     dy[2 * n:] = P
 
 
 @numba.njit(cache=True)
-def outputs(ts, Y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo):
+def outputs(ts, Y, r0, J, w, wa, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo):
     """F (force along the ribbon), P, |r_c| (3, k, len(ts)) at the samples ts (s) of the states Y."""
     n, k = int(geo[NF]) * Minv.shape[0], m.size
     out = np.empty((3, k, ts.size))
@@ -136,7 +143,7 @@ def outputs(ts, Y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, 
     y = np.empty(Y.shape[0])
     for i in range(ts.size):
         y[:] = Y[:, i]
-        evaluate(ts[i], y, r0, J, w, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo,
+        evaluate(ts[i], y, r0, J, w, wa, D, cel, Minv, m, seg, prof, kind, beta, wav, coef, end, geo,
                  qdd, G, P, rad, F)
         out[0, :, i], out[1, :, i], out[2, :, i] = F, P, rad
     return out

@@ -10,9 +10,10 @@ component, so the mass points, the elastic samples and the mass matrix ``M`` are
 and Lagrange's equations (P3) in the rotating frame are, per component,
 
     M qddot = Q(q) + 2 Omega M [qydot; -qxdot; 0],
-    Q = J^T [w g(X, Y, Z)] - D^T [N (a, b, c) / lambda],  g = Omega^2 (X, Y, 0) - mu r / |r|^3 (+ ...),
+    Q = J^T [w g(X, Y, Z) + wa P(X, Y, Z, t)] - D^T [N (a, b, c) / lambda],  g = Omega^2 (X, Y, 0) - mu r / |r|^3 (+ ...),
 
-g the body force of :func:`sepipe.physics.forces.accel3`.
+g the body force of :func:`sepipe.physics.forces.accel3`, P the surface force per unit area (sunlight's pressure,
+:func:`sepipe.physics.forces.pressure3`, 0 unless on) on the area weights wa of the base model.
 
 ``q = [qx; qy]`` (``out_of_plane=False``) or ``[qx; qy; qz]``, in m. With ``qy = qz = 0`` the forces are the
 longitudinal ones exactly; ``constrain_lateral=True`` holds ``y = z = 0`` (the along-track constraint force then
@@ -124,11 +125,12 @@ class PlanarModel:
         lam = np.sqrt(np.sum(self.stretch(q) ** 2, axis=0))
         return self.base.c_el * (lam - 1.0)
 
-    def generalized_force(self, q) -> np.ndarray:
-        """Q(q) = -dV/dq (N per unit q): gravity, centrifugal and elastic forces, (P3) without inertia."""
+    def generalized_force(self, q, t: float = 0.0) -> np.ndarray:
+        """Q(q, t) (N per unit q): gravity, centrifugal, the environment's and elastic forces at time t (s), (P3)
+        without inertia; -dV/dq without the time-dependent ones."""
         m = self.base
         r = self.positions(q)
-        f = m.w * self.body_accelerations(r)
+        f = forces.loads3(m.w, m.wa, np.ascontiguousarray(r, dtype=float), t, self.params.field)
         s = self.stretch(q)
         lam = np.sqrt(np.sum(s * s, axis=0))
         t = m.c_el * (lam - 1.0) / lam * s  # N (a, b, c) / lambda
@@ -148,9 +150,10 @@ class PlanarModel:
             out.append(np.zeros_like(f[0]))
         return np.concatenate(out)
 
-    def acceleration(self, q, qdot) -> np.ndarray:
-        """qddot of the free ribbon (P3); with ``constrain_lateral`` the y and z accelerations are held at 0."""
-        a = self.solve_mass(self.generalized_force(q)) + self.coriolis(qdot)
+    def acceleration(self, q, qdot, t: float = 0.0) -> np.ndarray:
+        """qddot of the free ribbon (P3) at time t (s); with ``constrain_lateral`` the y and z accelerations are
+        held at 0."""
+        a = self.solve_mass(self.generalized_force(q, t)) + self.coriolis(qdot)
         if self.constrain_lateral:
             a[self.base.n:] = 0.0
         return a
@@ -158,7 +161,7 @@ class PlanarModel:
     def rhs(self, t, y):
         """f(t, y) for y = (q, qdot)."""
         n = self.n
-        return np.concatenate([y[n:], self.acceleration(y[:n], y[n:])])
+        return np.concatenate([y[n:], self.acceleration(y[:n], y[n:], t)])
 
     # --- integrals of the motion ------------------------------------------------------------------------
     def potential(self, q) -> float:

@@ -22,12 +22,12 @@ from ..transit.solve import interval_profiles
 
 
 def kernel_arrays(pm: PlanarModel, family=None) -> tuple:
-    """The fixed kernel arguments (r0, J, w, D, c_el, M^-1) and the packed rows + geo of ``family``
+    """The fixed kernel arguments (r0, J, w, wa, D, c_el, M^-1) and the packed rows + geo of ``family``
     ((basis, N, upper_first); None: a sine family of the right size, unused without climbers)."""
     m, p = pm.base, pm.params
     c = np.ascontiguousarray
     Minv = sla.cho_solve(sla.cho_factor(m.M), np.eye(m.n))
-    fixed = (c(m.r0), c(m.J), c(m.w), c(m.D), c(m.c_el), c(Minv))  # M of the inertial points is in Minv
+    fixed = (c(m.r0), c(m.J), c(m.w), c(m.wa), c(m.D), c(m.c_el), c(Minv))  # M of the inertial points is in Minv
     basis, N, first = family or ("sine", m.n // 2, 1)
     ratio = (p.R + p.L01 * (1.0 + p.eps0)) / p.R
     geo = np.concatenate([[p.L01, p.L02, p.R, 1.0 + p.eps0, float(pm.n_fields)], p.field])  # planar_kernels.FIELD
@@ -45,6 +45,7 @@ def diagnostics(pm: PlanarModel, t, q, qdot, system=None, segs=None):
 
     p, T = pm.params, np.size(t)
     fixed, packed = kernel_arrays(pm, system.rows.family if system is not None else None)
+    fixed = fixed[:3] + fixed[4:]  # the integrals take no area weights (the surface force is not in them)
     if system is None:
         m, s_ref = np.zeros(0), np.zeros(0)
         S = V = A = np.zeros((0, T))

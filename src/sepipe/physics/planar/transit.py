@@ -110,10 +110,10 @@ class PlanarTransitSystem:
         the speed s' and the position r_c."""
         pm = self.model
         Jc, r, rS, rdot, a, v = self.kinematics(t, q, qdot, segs)
-        g = pm.body_accelerations(r)
+        g = pm.body_accelerations(r, t)
         f = self.m * (g - a - self._coriolis(v * rS))  # (3, k)
         nf, nb = pm.n_fields, pm.base.n
-        Q = pm.generalized_force(q).reshape(nf, nb).T + Jc @ f[:nf].T  # (nb, nf)
+        Q = pm.generalized_force(q, t).reshape(nf, nb).T + Jc @ f[:nf].T  # (nb, nf)
         qddot = self._inverse(Jc, Q).T.ravel() + pm.coriolis(qdot)
         acc = np.zeros((3, self.m.size))
         for k, fk in enumerate(pm.split(qddot)):

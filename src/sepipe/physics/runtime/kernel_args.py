@@ -23,19 +23,19 @@ READER = {"vec": "vec", "mat": "mat", "arr4": "arr4", "ints": "ints", "scalar": 
 # the packed rows of :func:`sepipe.physics.discretization.rows.pack_rows` with geo
 CLIMBERS = (("Minv", "mat"), ("m", "vec"), ("seg", "ints"), ("prof", "mat"), ("kind", "ints"), ("beta", "vec"),
             ("wav", "mat"), ("coef", "arr4"), ("end", "vec"), ("geo", "vec"))
-RIBBON = (("r0", "vec"), ("J", "mat"), ("w", "vec"), ("A", "mat"), ("b", "vec"), ("C", "mat"))
+RIBBON = (("r0", "vec"), ("J", "mat"), ("w", "vec"), ("wa", "vec"), ("A", "mat"), ("b", "vec"), ("C", "mat"))
 SPECS = {
     # sepipe.physics.longitudinal.kernels.rhs_inplace
     "longitudinal": RIBBON + (("fp", "vec"),),
     # sepipe.physics.control.kernels.rhs_inplace
-    "actuator": (("r0", "vec"), ("J", "mat"), ("w", "vec"), ("shift", "vec"), ("K", "mat"), ("g_el", "vec"),
+    "actuator": (("r0", "vec"), ("J", "mat"), ("w", "vec"), ("wa", "vec"), ("shift", "vec"), ("K", "mat"), ("g_el", "vec"),
                  ("Minv", "mat"), ("alpha", "vec"), ("fp", "vec"), ("law", "vec"), ("lags", "int")),
     # sepipe.physics.transit.kernels.rhs_inplace and controlled_rhs_inplace
     "transit": RIBBON + CLIMBERS,
     "controlled_transit": RIBBON + CLIMBERS + (("on_b", "scalar"), ("law", "vec"), ("ref_s", "mat"),
                                                ("ref_dT", "mat")),
     # sepipe.physics.planar.kernels.rhs_inplace
-    "planar": (("r0", "vec"), ("J", "mat"), ("w", "vec"), ("D", "mat"), ("cel", "vec")) + CLIMBERS,
+    "planar": (("r0", "vec"), ("J", "mat"), ("w", "vec"), ("wa", "vec"), ("D", "mat"), ("cel", "vec")) + CLIMBERS,
 }
 
 

@@ -119,7 +119,7 @@ class TransitSystem:
         rows = np.array([self.rows.jet(s, g)[0] for s, g in zip(positions, segs)])
         J = sp.vstack([m.J, sp.csr_matrix(rows)]).tocsr() if m.sparse else np.vstack([m.J, rows])
         r0 = np.concatenate([m.r0, m.params.R + self.one * np.asarray(positions, dtype=float)])
-        return replace(m, w=np.concatenate([m.w, self.m]), r0=r0, J=J,
+        return replace(m, w=np.concatenate([m.w, self.m]), wa=np.concatenate([m.wa, np.zeros(self.m.size)]), r0=r0, J=J,
                        inertial=np.concatenate([m.inertial, np.ones(len(rows), dtype=bool)]))
 
     def jump(self, t, q, qdot, old, new):

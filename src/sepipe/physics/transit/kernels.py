@@ -33,13 +33,17 @@ def solve_small(S, x):
 
 
 @numba.njit(cache=True)
-def _ribbon(t, q, r0, J, w, A, b, C, fp):
-    """X = A (w f(r)) - b - C q (MC6 without the climbers), r = r0 + J q, f of :func:`sepipe.physics.forces.radial`;
+def _ribbon(t, q, r0, J, w, wa, A, b, C, fp):
+    """X = A (w f(r) + wa P(r)) - b - C q (MC6 without the climbers), r = r0 + J q, f of
+    :func:`sepipe.physics.forces.radial`, P of :func:`sepipe.physics.forces.pressure_radial` (only when on);
     the elementwise steps in one loop (numpy's arithmetic, no temporaries)."""
     r = J @ q
+    srp = fp[forces.SRP] != 0.0
     for p in range(r.size):
         rp = r0[p] + r[p]
         r[p] = w[p] * forces.radial(rp, t, fp)
+        if srp:
+            r[p] += wa[p] * forces.pressure_radial(rp, t, fp)
     X = A @ r
     Cq = C @ q
     for i in range(X.size):
@@ -70,12 +74,12 @@ def _climbers(t, q, qd, m, seg, prof, kind, beta, wav, coef, end, geo, on_b, JT,
 
 
 @numba.njit(cache=True)
-def evaluate(t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, F, P, rc, rdot):
+def evaluate(t, y, r0, J, w, wa, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, F, P, rc, rdot):
     """qddot (MC6), drive force F (N, MC8), power P (W, MC9), radius r_c and rdot_c of every climber at (t, y);
     written into qdd (n,) and F, P, rc, rdot (k,). geo = (L01, L02, R, 1 + eps0, *fp)."""
     n, k = b.size, m.size
     q, qd = y[:n].copy(), y[n:2 * n].copy()  # contiguous, whatever layout the solver passes
-    X = _ribbon(t, q, r0, J, w, A, b, C, geo[FIELD:])
+    X = _ribbon(t, q, r0, J, w, wa, A, b, C, geo[FIELD:])
     JT = np.empty((k, n))
     b_c, a_tr, f_c, v_c = np.empty(k), np.empty(k), np.empty(k), np.empty(k)
     _climbers(t, q, qd, m, seg, prof, kind, beta, wav, coef, end, geo, 0.0, JT, rc, rdot, b_c, a_tr, f_c, v_c)
@@ -92,14 +96,14 @@ def evaluate(t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef,
 
 
 @numba.njit(cache=True)
-def controlled_rhs_inplace(dy, t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo,
+def controlled_rhs_inplace(dy, t, y, r0, J, w, wa, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo,
                            on_b, law, ref_s, ref_dT):
     """y' for y = (q, b, qdot, bdot, W_1..W_k, W_act) of :class:`sepipe.physics.control.controlled_transit.ControlledTransit`
     (AC13-AC15): the augmented ribbon (n = 2N + 1, b last) with the actuator's force on b. ``law`` = (T_0, kappa,
     C, max rate, max stroke, stroke zone); ``ref_s``, ``ref_dT`` (k, n_ref): each climber's reference table."""
     n, k = b.size, m.size
     q, qd = y[:n].copy(), y[n:2 * n].copy()
-    X = _ribbon(t, q, r0, J, w, A, b, C, geo[FIELD:])
+    X = _ribbon(t, q, r0, J, w, wa, A, b, C, geo[FIELD:])
     JT = np.empty((k, n))
     rc, rdot, b_c, a_tr, f_c, v_c = np.empty(k), np.empty(k), np.empty(k), np.empty(k), np.empty(k), np.empty(k)
     _climbers(t, q, qd, m, seg, prof, kind, beta, wav, coef, end, geo, on_b, JT, rc, rdot, b_c, a_tr, f_c, v_c)
@@ -134,18 +138,18 @@ def controlled_rhs_inplace(dy, t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind
 
 
 @numba.njit(cache=True)
-def rhs_inplace(dy, t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo):
+def rhs_inplace(dy, t, y, r0, J, w, wa, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo):
     """y' for y = (q, qdot, W) (m, m/s, J) into ``dy``: (qdot, qddot, P)."""
     n, k = b.size, m.size
     qdd, F, P, rc, rdot = np.empty(n), np.empty(k), np.empty(k), np.empty(k), np.empty(k)
-    evaluate(t, y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, F, P, rc, rdot)
+    evaluate(t, y, r0, J, w, wa, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo, qdd, F, P, rc, rdot)
     dy[:n] = y[n:2 * n]
     dy[n:2 * n] = qdd
     dy[2 * n:] = P
 
 
 @numba.njit(cache=True)
-def outputs(ts, Y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo):
+def outputs(ts, Y, r0, J, w, wa, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef, end, geo):
     """F, P, r_c, rdot_c (k, len(ts)) at the samples ts (s) of the states Y (2n + k, len(ts))."""
     n, k = b.size, m.size
     out = np.empty((4, k, ts.size))
@@ -153,7 +157,7 @@ def outputs(ts, Y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav, coef,
     y = np.empty(Y.shape[0])
     for i in range(ts.size):
         y[:] = Y[:, i]
-        evaluate(ts[i], y, r0, J, w, A, b, C, Minv, m, seg, prof, kind, beta, wav,
+        evaluate(ts[i], y, r0, J, w, wa, A, b, C, Minv, m, seg, prof, kind, beta, wav,
                  coef, end, geo, qdd, F, P, rc, rdot)
         out[0, :, i], out[1, :, i], out[2, :, i], out[3, :, i] = F, P, rc, rdot
     return out

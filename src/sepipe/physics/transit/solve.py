@@ -112,7 +112,7 @@ class _Cyrk:
         basis, N, first = family or system.rows.family
         cho = sla.cho_factor(model.M)
         c = np.ascontiguousarray
-        self.fixed = (c(model.r0), c(model.J), c(model.w), c(sla.cho_solve(cho, model.J.T)),
+        self.fixed = (c(model.r0), c(model.J), c(model.w), c(model.wa), c(sla.cho_solve(cho, model.J.T)),
                       sla.cho_solve(cho, model.g_el), c(sla.cho_solve(cho, model.K)),
                       c(sla.cho_solve(cho, np.eye(model.n))), c(system.m))
         ratio = (p.R + p.L01 * system.one) / p.R
