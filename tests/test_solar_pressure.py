@@ -288,3 +288,32 @@ def test_sun_table_present_without_the_suns_tide():
     assert fp[tb + thirdbody.GMS] == 0.0 and fp[tb + thirdbody.GMM] == 0.0
     d = np.linalg.norm(solarpressure.sun_position(3600.0, fp, b)) / AU
     assert 0.98 < d < 1.02
+
+
+# --- run outputs ---------------------------------------------------------------------------------------------
+def test_run_carries_the_pressure_per_unit_mass_at_the_station_and_counterweight():
+    """A 6 h run of the earth preset with the pressure: the environment's acceleration at the station is the
+    pressure per unit mass there, width P / (gamma A(L01)), P from the force core at the station's reference
+    position (1e-15 relative: the same arithmetic); at 2030-01-01T06 UTC, longitude 0, the Sun is near +y, so the
+    along-track part is about -P c (c + 2 rho_d / 3) w / (gamma A), c = cos(dec), ~ -3.3e-4 m/s^2 at the station
+    (A = A_m = 10 mm^2 there); checked to 2% (the Sun is not exactly at +y: the equation of time, the Earth's
+    distance 0.9833 AU rounded)."""
+    from sepipe.physics import design
+
+    cfg = sepipe.compose(["constants=earth", "environment.solar_pressure=true", "sim.duration_h=6",
+                          "model.n_modes=4"])
+    ds = sepipe.simulate(cfg)
+    p = to_params(cfg)
+    a = ds["station_environment_accel"].values
+    assert np.array_equal(a, ds["station_pressure_accel"].values)  # no other environment force on
+    t_s = ds["time"].values * 3600.0
+    want = p.width / design.linear_density(p, p.L01) * np.array(forces.pressure3(p.station_radius, 0.0, 0.0,
+                                                                                 t_s[-1], p.field))
+    np.testing.assert_allclose(a[-1], want, rtol=1e-15)
+    dec = math.asin(0.384)  # the Sun's declination on 1 January, -23.0 deg
+    c = math.cos(dec)
+    hand = -P0 / 0.9833**2 * c * (c + 0.2 / 3) * p.width / (p.gamma * p.A_m)
+    print(f"station along-track pressure accel {a[-1, 1]:.6e} m/s^2, hand {hand:.6e}")
+    assert a[-1, 1] == pytest.approx(hand, rel=0.02)
+    assert ds["station_environment_accel"].attrs["applied"] == "radial"
+    assert "tide_amplitude" not in ds  # no tide on: no tidal lines fitted

@@ -3,8 +3,12 @@ mass, at the station and the counterweight, and the response's amplitude at each
 
 * ``station_environment_accel``, ``counterweight_environment_accel`` (time x direction, m/s^2): the
   environment's part of the body force (J2 and the tides: the field minus a spherical Earth's) at the
-  station's and the counterweight's reference positions on the x axis, in the rotating frame; attribute
-  ``applied`` says which directions the model feels (a radial model: radial only);
+  station's and the counterweight's reference positions on the x axis, in the rotating frame, plus sunlight's
+  pressure per unit mass of the ribbon there, width x P / (gamma A(s)) with the local cross-section (the
+  ribbon's last element at the counterweight, s = L01 and s = L0); attribute ``applied`` says which directions
+  the model feels (a radial model: radial only);
+* ``station_pressure_accel``, ``counterweight_pressure_accel`` (time x direction, m/s^2): that pressure's part
+  alone, when it is on;
 * ``tide_amplitude`` (series x line, km) and ``tide_phase`` (series x line, deg; y = A cos(w t - phase)) of
   each displacement series of the run (``station_displacement``, ``counterweight_displacement`` and, in the
   plane, the along-track and out-of-plane ones) at the lines the run's length separates
@@ -18,7 +22,7 @@ import json
 import numpy as np
 import xarray as xr
 
-from ..physics import forces, tidal_lines
+from ..physics import design, forces, thirdbody, tidal_lines
 from ..physics.params import HOUR
 
 DIRECTIONS = ("radial", "along_track", "out_of_plane")
@@ -27,8 +31,25 @@ SERIES = ("station_displacement", "counterweight_displacement", "station_along_t
 
 
 def active(p) -> bool:
-    """Whether the case has an environment force (J2 or a tide)."""
-    return p.j2 != 0.0 or p.tide is not None
+    """Whether the case has an environment force (J2, a tide or sunlight's pressure)."""
+    return p.j2 != 0.0 or p.tide is not None or p.srp is not None
+
+
+def _tides_on(p) -> bool:
+    """A tide is on (the third-body table alone, GMs 0, is only the Sun's position for the pressure)."""
+    return p.tide is not None and (p.tide[thirdbody.GMM] != 0.0 or p.tide[thirdbody.GMS] != 0.0)
+
+
+def pressure_accelerations(p, t_s) -> dict[str, np.ndarray]:
+    """Sunlight's pressure per unit mass of the ribbon (time, 3) (m/s^2) at the station's and the
+    counterweight's reference positions: width x P(x, t) / (gamma A(s)), s = L01 and L0 (the local area and
+    density); zeros when it is off."""
+    fp = p.field
+    out = {}
+    for name, x, s in (("station", p.station_radius, p.L01), ("counterweight", p.R + (1.0 + p.eps0) * p.L0, p.L0)):
+        per_mass = p.width / float(design.linear_density(p, s))  # m^2/kg
+        out[name] = np.array([np.multiply(per_mass, forces.pressure3(x, 0.0, 0.0, t, fp)) for t in t_s])
+    return out
 
 
 def applied_accelerations(p, t_s) -> dict[str, np.ndarray]:
@@ -39,6 +60,9 @@ def applied_accelerations(p, t_s) -> dict[str, np.ndarray]:
     for name, x in (("station", p.station_radius), ("counterweight", p.R + (1.0 + p.eps0) * p.L0)):
         out[name] = np.array([np.subtract(forces.accel3(x, 0.0, 0.0, t, fp), forces.accel3(x, 0.0, 0.0, t, bare))
                               for t in t_s])
+    if p.srp is not None:
+        for name, a in pressure_accelerations(p, t_s).items():
+            out[name] = out[name] + a
     return out
 
 
@@ -52,9 +76,16 @@ def add(ds: xr.Dataset, p, planar: bool) -> xr.Dataset:
     for name, a in acc.items():
         ds[f"{name}_environment_accel"] = (("time", "direction"), a, {
             "units": "m s-2", "applied": applied,
-            "long_name": f"environment's body force per unit mass (J2, tides) at the {name}'s reference position"})
+            "long_name": f"environment's force per unit mass (J2, tides, sunlight's pressure) at the {name}'s "
+                         "reference position"})
+    if p.srp is not None:
+        for name, a in pressure_accelerations(p, t_s).items():
+            ds[f"{name}_pressure_accel"] = (("time", "direction"), a, {
+                "units": "m s-2", "applied": applied,
+                "long_name": f"sunlight's pressure per unit mass of the ribbon at the {name}'s reference position "
+                             "(width P / (gamma A) with the local area)"})
     ds = ds.assign_coords(direction=("direction", list(DIRECTIONS), {"long_name": "rotating-frame direction"}))
-    if p.tide is None:
+    if not _tides_on(p):
         return ds
     return _lines(ds, p, t_s)
 
@@ -83,4 +114,4 @@ def _lines(ds: xr.Dataset, p, t_s) -> xr.Dataset:
     return ds
 
 
-__all__ = ["DIRECTIONS", "SERIES", "active", "applied_accelerations", "add"]
+__all__ = ["DIRECTIONS", "SERIES", "active", "applied_accelerations", "pressure_accelerations", "add"]
