@@ -23,6 +23,7 @@ sweep_values:
   planar_pair: [0.0, 85.35]
   planar_station_mass: [200.0]
   planar_counterweight: [1.0]
+  tides_month: [8]
 # the studies on short trips: 3000 km below the station (upper ribbon: 1000 km below the counterweight)
 studies:
   transit:
@@ -39,6 +40,10 @@ studies:
     cases: [planar_convergence, planar_transit_time, planar_transit_mass, planar_pair, planar_station_mass,
             planar_counterweight]
     overrides: [climber.end_at=null, climber.end_km=3000, sim.after_arrival_h=1]
+  tides:  # 30 h: M2, K1 and M3 separated
+    preset: earth
+    cases: [tides_month]
+    overrides: [sim.duration_h=30]
 analysis:
   convergence:
     fem_modes_elements: [100, 200]
@@ -47,3 +52,8 @@ analysis:
     mesh_max: 160
     fem_elements: [40, 80]
     n_modes: [8, 12]
+  tides:  # two taper ratios, N = 3 and 4, one detuning key
+    tapers: [2.0, 5.676]
+    resolutions: [3, 4]
+    detuning:
+      counterweight.scale: [1.0, 4.0]

@@ -317,3 +317,24 @@ def test_run_carries_the_pressure_per_unit_mass_at_the_station_and_counterweight
     assert a[-1, 1] == pytest.approx(hand, rel=0.02)
     assert ds["station_environment_accel"].attrs["applied"] == "radial"
     assert "tide_amplitude" not in ds  # no tide on: no tidal lines fitted
+
+
+# tests/independent/srp_static_exact.log (cubic FEM 384 + 384 elements, converged to 3e-12; shooting and
+# Richardson-extrapolated linear elements agree to 3e-11): the linear static deflection (m) under the same Sun
+INDEPENDENT_STATION_M, INDEPENDENT_COUNTERWEIGHT_M = -1122.754518882, -1678.033657211
+
+
+@pytest.mark.parametrize("n_modes", [8, 12])
+def test_static_deflection_matches_the_independent_solver(n_modes):
+    """The linear static deflection under the Sun fixed 45 deg from the radial direction (exact geometry: each
+    element's own distance and direction to the Sun) against a solver written without access to this code
+    (tests/independent/srp_static_exact.py), at two resolutions: within 1e-8 (measured 2.8e-9 at N = 8, 3.8e-10
+    at N = 12)."""
+    p = _fixed_sun_params(_earth(), (1.0, 1.0, 0.0), 86400.0)
+    on = assumed_modes.build(p, n_modes, basis="legendre_log")
+    off = assumed_modes.build(p.with_(srp=None, tide=None), n_modes, basis="legendre_log")
+    q_off = solve_equilibrium(off).q
+    load = on.J.T @ (on.wa * forces.pressure_radial_v(on.radii(q_off), 0.0, on.field))
+    lin = np.linalg.solve(off.stiffness(q_off), load)
+    assert on.probes["station"] @ lin == pytest.approx(INDEPENDENT_STATION_M, rel=1e-8)
+    assert on.probes["counterweight"] @ lin == pytest.approx(INDEPENDENT_COUNTERWEIGHT_M, rel=1e-8)

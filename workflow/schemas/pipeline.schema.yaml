@@ -111,7 +111,7 @@ properties:
             minItems: 2
             default: [1.5, 2.0, 2.5, 3.0, 4.0, 5.676, 8.0, 10.0, 12.0]
           resolutions:
-            description: legendre_log N of the frequency-domain response (two or more: the convergence check)
+            description: "legendre_log N of the frequency-domain response (two or more: the convergence check)"
             type: array
             items: {type: integer, minimum: 2}
             minItems: 2
