@@ -89,7 +89,7 @@ TABLE_FILES = expand("data/tables/{preset}/{table}.{ext}", preset=PRESETS, table
 def overrides_for(wildcards):
     """The Hydra overrides of one (preset, case): the global ones, then the study's, then the study's for the
     case (``case_overrides``)."""
-    studies = [st for st in (TRANSIT, CONTROL, PLANAR) if wildcards.case in st["cases"]]
+    studies = [st for st in (TRANSIT, CONTROL, PLANAR, TIDES) if wildcards.case in st["cases"]]
     study = studies[0]["overrides"] if studies else []
     own = studies[0].get("case_overrides", {}).get(wildcards.case, []) if studies else []
     return OVERRIDES + list(study) + list(own)

@@ -153,6 +153,8 @@ def month(metrics: pd.DataFrame) -> pd.DataFrame:
     """Per resolution (``n_modes``) of the month run: the largest excursion and the K1 amplitude (km) of each
     displacement series, and the relative change between the two resolutions (row ``change``)."""
     series = [c[len("excursion_"):-3] for c in metrics.columns if c.startswith("excursion_")]
+    if not series:  # runs too short to separate a line carry no tide metrics
+        return pd.DataFrame()
     rows = []
     for _, r in metrics.sort_values("n_modes").iterrows():
         rows.append({"n_modes": int(r["n_modes"]), **{f"{s}": float(r[f"excursion_{s}_km"]) for s in series},

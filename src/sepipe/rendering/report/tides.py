@@ -51,10 +51,10 @@ def tides_markdown(pearson: pd.DataFrame, detuning: pd.DataFrame, month: pd.Data
                      for d in det)
     parts.append(fill(T, "detuning", n_modes=n_det, amplitude_km=det[0].amplitude_km if det else float("nan"),
                       records=words))
-    if month is None or month.empty:
+    m = tv.month(month) if month is not None and not month.empty else pd.DataFrame()
+    if m.empty:
         parts.append(fill(T, "month.none"))
     else:
-        m = tv.month(month)
         fine = m.drop(index="change", errors="ignore").iloc[-1]
         change = float(m.loc["change"].max()) if "change" in m.index else float("nan")
         parts.append(fill(T, "month", station=station_t, n_modes=int(m.drop(index="change", errors="ignore").index[-1]),
