@@ -107,15 +107,18 @@ def check_tables_and_figures(work: Path) -> None:
         assert (work / "figures" / "design" / f"{name}.pdf").exists()
     catalog = pd.read_csv(work / "data" / "catalog.csv")
     # presets x runs of the tiny sweeps, then the studies' runs: transit (1 + 1 + 1 + 2 + 2), control (3 + 2 + 2),
-    # planar (2 + 2 + 1 + 2 + 1 + 1)
-    assert len(catalog) == 2 * (1 + 3 + 4 + 3 + 1 + 3 + 3 + 2) + 7 + 7 + 9
+    # planar (2 + 2 + 1 + 2 + 1 + 1), tides (1)
+    assert len(catalog) == 2 * (1 + 3 + 4 + 3 + 1 + 3 + 3 + 2) + 7 + 7 + 9 + 1
     for name in ("transit_timeline", "transit_amplitude", "transit_stress", "control_damping",
-                 "control_controlled", "planar_libration", "planar_residual", "planar_periods"):
+                 "control_controlled", "planar_libration", "planar_residual", "planar_periods", "tides_periods",
+                 "tides_response"):
         assert (work / "figures" / "studies" / f"{name}.png").stat().st_size > 1000, name
     studies = (work / "report" / "STUDIES.md").read_text()
     assert "## Moving climbers" in studies and "Edwards" in studies
-    planar = studies[studies.index("## The ribbon in the equatorial plane"):]
+    tides_at = studies.index("## The Moon's and the Sun's tides")
+    planar = studies[studies.index("## The ribbon in the equatorial plane"):tides_at]
     assert "Not computed" not in planar  # every planar case, table and figure of the tiny DAG is there
+    assert "Not computed" not in studies[tides_at:]  # the tides tables, figures and the 30 h month run
 
 
 def check_table_matches_reference(produced: Path, reference: Path) -> None:

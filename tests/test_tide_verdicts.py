@@ -57,6 +57,7 @@ def test_pearson_record():
                                                                                    "K1", 80.0)
     assert top.k1_detuning_pct == pytest.approx(100 * (23.93 - 23.8) / 23.93)
     assert rec.preset_beat_days == pytest.approx(1 / abs(1 / 23.8 - 1 / 23.93) / 24)
+    assert rec.k1_dominates and rec.below_k1
 
 
 def test_detuning_record():
@@ -82,13 +83,14 @@ def test_month_record_and_its_change():
 def test_section_has_no_unfilled_field():
     det = pd.DataFrame([{"key": "counterweight.scale", "value": v, "baseline": 1.0, "out_of_plane_h": 23.5,
                          "amplitude_km": a, "halving": h} for v, a, h in ((1.0, 20.0, 0), (3.0, 9.0, 0), (2.5, 10.0, 1))])
-    month = pd.DataFrame([{"n_modes": n, **{f"excursion_{p}_{d}_km": 1.0 for p in ("station", "counterweight")
+    month = pd.DataFrame([{"n_modes": n, "duration_h": 720.0, **{f"excursion_{p}_{d}_km": 1.0 for p in ("station", "counterweight")
                                             for d in ("displacement", "along_track", "out_of_plane")}}
                           for n in (8, 12)])
     for m in (month, None):
         text = tides_markdown(_pearson(), det, m, {"periods": "a.png", "response": "b.png"})
         assert "{" not in text and "}" not in text
         assert "## The Moon's and the Sun's tides" in text
+        assert m is None or "30 days from the epoch" in text
 
 
 @pytest.mark.parametrize("taper", [1.5, 3.0, 5.676, 12.0])

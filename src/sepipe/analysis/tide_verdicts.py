@@ -58,6 +58,8 @@ class Pearson:
     k1_growth: float  # K1 out-of-plane response at the station, highest taper over lowest
     preset_detuning_pct: float  # the preset's out-of-plane pendulum short of K1 (%)
     preset_beat_days: float  # 1 / |1/T_pendulum - 1/T_K1|: the run length that separates the two (days)
+    k1_dominates: bool  # the largest response is the out-of-plane one at K1 at every taper picked
+    below_k1: bool  # the out-of-plane pendulum is shorter than K1 at every taper studied
 
 
 @dataclass(frozen=True)
@@ -128,9 +130,11 @@ def pearson(table: pd.DataFrame, preset_taper: float) -> Pearson:
     k1 = k1.set_index("taper_ratio")["amplitude_km"].sort_index()
     at_preset = _largest(fine, preset, k1_h)
     beat = 1.0 / abs(1.0 / at_preset.out_of_plane_h - 1.0 / k1_h) / 24.0
+    largest = tuple(_largest(fine, t, k1_h) for t in picks)
     return Pearson(tuple(c for c in cr if c.taper < PEARSON_TAPER), tuple(c for c in cr if c.taper >= PEARSON_TAPER),
-                   tuple(_largest(fine, t, k1_h) for t in picks), float(k1.iloc[-1] / k1.iloc[0]),
-                   at_preset.k1_detuning_pct, float(beat))
+                   largest, float(k1.iloc[-1] / k1.iloc[0]), at_preset.k1_detuning_pct, float(beat),
+                   all(r.line == "K1" and r.direction == "out_of_plane" for r in largest),
+                   bool((fine["out_of_plane_h"] < k1_h).all()))
 
 
 def detuning(table: pd.DataFrame) -> list[Detuning]:

@@ -40,7 +40,8 @@ def tides_markdown(pearson: pd.DataFrame, detuning: pd.DataFrame, month: pd.Data
              else fill(T, "verdict.below.none"))
     above = (fill(T, "verdict.above", records=_records("crossings.record", verdict.above)) if verdict.above
              else fill(T, "verdict.above.none"))
-    parts.append(fill(T, "verdict", station=station_t, k1_growth=verdict.k1_growth, below=below, above=above))
+    block = "verdict" if verdict.k1_dominates and verdict.below_k1 and verdict.k1_growth > 1.0 else "verdict.other"
+    parts.append(fill(T, block, station=station_t, k1_growth=verdict.k1_growth, below=below, above=above))
     for name, alt in (("periods", "periods against the taper ratio, tidal lines"),
                       ("response", "steady tidal response against the taper ratio")):
         if name in figures:
@@ -59,5 +60,6 @@ def tides_markdown(pearson: pd.DataFrame, detuning: pd.DataFrame, month: pd.Data
         change = float(m.loc["change"].max()) if "change" in m.index else float("nan")
         parts.append(fill(T, "month", station=station_t, n_modes=int(m.drop(index="change", errors="ignore").index[-1]),
                           change=change, detuning_pct=verdict.preset_detuning_pct, beat_days=verdict.preset_beat_days,
+                          days=float(month["duration_h"].max()) / 24.0 if "duration_h" in month else float("nan"),
                           **{k: float(fine[k]) for k in fine.index if not k.endswith("_K1")}))
     return "\n\n".join(parts)
