@@ -14,12 +14,10 @@ import yaml
 from matplotlib.colors import TwoSlopeNorm
 
 from ..analysis.catalog_rows import case_rows as _case
+from ..analysis.transit_verdicts import REFERENCE_MASS_KG, REFERENCE_SPEED_KM_H  # the pair's comparison trip
 from .style import column, figure, save
 
 __all__ = ["plot_amplitudes", "plot_stress", "plot_timeline"]
-
-REFERENCE_SPEED_KM_H = 200.0  # the single-climber trip the pair is compared with (case transit_speed)
-REFERENCE_MASS_KG = 1000.0
 
 
 def _lower_length_km(ds) -> float | None:
