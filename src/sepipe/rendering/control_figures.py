@@ -21,6 +21,7 @@ import yaml
 from ..analysis.catalog_rows import ACTUATORS
 from ..analysis.catalog_rows import number as _float
 from ..analysis.control_metrics import SETTLED_KM, station_oscillation
+from ..analysis.control_runs import best_gains  # noqa: F401  (the optimal gains, also for the figures' callers)
 from .style import figure, save
 
 __all__ = ["ACTUATORS", "RUN_SETTINGS", "best_gains", "plot_controlled", "plot_damping", "run_limits",
@@ -92,21 +93,6 @@ def with_run_settings(cat: pd.DataFrame, opener=None) -> pd.DataFrame:
                 out.at[i, key] = value
     return out
 
-
-
-def best_gains(best) -> dict:
-    """Actuator -> its optimal gain (> 0) from the per-actuator table of rule compute_control_locus (columns
-    ``actuator``, ``best_gain``; a mapping actuator -> gain is taken as it is). A table without these columns
-    (the old one-row format) gives none."""
-    if best is None:
-        return {}
-    if isinstance(best, dict):
-        items = best.items()
-    elif isinstance(best, pd.DataFrame) and {"actuator", "best_gain"} <= set(best.columns):
-        items = zip(best["actuator"].astype(str), best["best_gain"])
-    else:
-        return {}
-    return {str(a): float(g) for a, g in items if np.isfinite(_float(g)) and float(g) > 0}
 
 
 # --- the locus ---------------------------------------------------------------------------------------------

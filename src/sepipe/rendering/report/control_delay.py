@@ -12,7 +12,6 @@ import numpy as np
 import pandas as pd
 
 from ..markdown import fmt, md_table
-from .control_locus import _at, _locus_of
 from .prose import fill, join
 
 T = "control_delay"
@@ -177,20 +176,6 @@ def delay_markdown(tables: dict | None, figures: dict | None = None, predictions
 
 
 # --- for the verdict (:mod:`.control`) ------------------------------------------------------------------
-def slowest_mode(locus, name: str, best) -> dict | None:
-    """The slowest-decaying of the locus' modes at the optimal gain, if it is not mode 1: mode, its and mode 1's
-    decay rates (1/h)."""
-    if best is None or locus is None:
-        return None
-    rows = [(_at(_locus_of(locus, name), m, best["best_gain"]), m) for m in (1, 2, 3)]
-    rows = [(r, m) for r, m in rows if r is not None]
-    if len(rows) < 2:
-        return None
-    r, m = min(rows, key=lambda x: x[0]["decay_rate_per_h"])
-    return None if m == 1 else {"name": name, "mode": m, "rate": r["decay_rate_per_h"],
-                                "first": rows[0][0]["decay_rate_per_h"]}
-
-
 def converged_caveat(converged: dict | None) -> str:
     """The verdict's caveat from the converged delay tables (:mod:`.control_delay`), or '' without them."""
     if not converged or any(converged.get(k) is None or converged[k].empty for k in ("converged", "first", "margins")):

@@ -11,6 +11,12 @@ import numpy as np
 import pandas as pd
 
 from ...analysis.control_metrics import SETTLED_KM
+from ...analysis.control_runs import duration as _duration
+from ...analysis.locus_verdicts import DELAY, LOCUS  # noqa: F401
+from ...analysis.locus_verdicts import at as _at
+from ...analysis.locus_verdicts import first_at as _first
+from ...analysis.locus_verdicts import locus_of as _locus_of
+from ...analysis.locus_verdicts import tau as _tau
 from ...physics.control.actuator import SENSOR_STAGES
 from ..markdown import fmt, md_table
 from .control_runs import GAIN_TOLERANCE, T, _num, _order, _settled
@@ -20,37 +26,9 @@ CRITICAL = 0.99  # first-mode zeta called "critically damped"
 BARELY = 0.10  # a delay "barely" affects the first mode: its decay rate within 10 % of the ideal sensor's
 RESOLUTION = 2.0  # growth rates at two resolutions "depend on it": a sign change or more than this factor
 MOVED = 0.05  # the first mode's period "moves" between a held and a free actuator: by more than 5 %
-LOCUS = {"actuator", "gain", "mode", "period_h", "damping", "decay_rate_per_h"}
-DELAY = {"actuator", "delay_s", "n_modes", "damping", "decay_rate_per_h", "max_growth_per_h", "growth_period_min"}
 
 
 # --- the locus ---------------------------------------------------------------------------------------------
-def _locus_of(locus, name: str) -> pd.DataFrame:
-    if locus is None or locus.empty or not LOCUS <= set(locus.columns):
-        return pd.DataFrame(columns=sorted(LOCUS))
-    return locus[locus["actuator"].astype(str) == name]
-
-
-def _at(rows: pd.DataFrame, mode: int, gain: float):
-    """The locus row of ``mode`` at the grid gain nearest ``gain`` (in log gain; gains > 0)."""
-    b = rows[(rows["mode"] == mode) & (rows["gain"] > 0)]
-    return b.iloc[int(np.argmin(np.abs(np.log(b["gain"].values / gain))))] if len(b) and gain > 0 else None
-
-
-def _tau(rate) -> float:
-    return 1.0 / rate if rate > 0 else math.nan
-
-
-def _first(rows: pd.DataFrame, best: dict) -> dict:
-    """The first mode at the optimal gain: the gain table's, else the locus' nearest grid point."""
-    at = _at(rows, 1, best["best_gain"])
-    out = {k: best.get(k, math.nan) for k in ("period_h", "damping", "decay_rate_per_h")}
-    for k in out:
-        if not math.isfinite(out[k]) and at is not None:
-            out[k] = float(at[k])
-    return out
-
-
 def _locus_actuator(rows: pd.DataFrame, best: dict | None, name: str) -> str:
     if rows.empty or best is None or _at(rows, 1, best["best_gain"]) is None:
         return fill(T, "locus.actuator_not_computed", name=name)
@@ -205,12 +183,6 @@ def _delay(delay, recs: pd.DataFrame) -> str:
     if runs:
         parts.append(runs)
     return "\n\n".join(parts)
-
-
-def _duration(recs: pd.DataFrame) -> float:
-    """The runs' length (h; NaN without runs): the reference for a growth "within the runs"."""
-    d = recs["duration_h"].max() if len(recs) else math.nan
-    return float(d) if math.isfinite(d) and d > 0 else math.nan
 
 
 def _growing(pick, name: str, delays, n: int, rate: float) -> list[float]:
