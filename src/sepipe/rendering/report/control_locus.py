@@ -6,106 +6,57 @@ time-domain runs with a delay; the inputs are the tables of :mod:`sepipe.analysi
 from __future__ import annotations
 
 import math
+from dataclasses import asdict
 
 import numpy as np
 import pandas as pd
 
+from ...analysis import locus_verdicts as lv
 from ...analysis.control_metrics import SETTLED_KM
 from ...analysis.control_runs import duration as _duration
-from ...analysis.locus_verdicts import DELAY, LOCUS  # noqa: F401
-from ...analysis.locus_verdicts import at as _at
-from ...analysis.locus_verdicts import first_at as _first
-from ...analysis.locus_verdicts import locus_of as _locus_of
-from ...analysis.locus_verdicts import tau as _tau
+from ...analysis.locus_verdicts import CRITICAL, DELAY, LOCUS, MOVED  # noqa: F401
 from ...physics.control.actuator import SENSOR_STAGES
 from ..markdown import fmt, md_table
-from .control_runs import GAIN_TOLERANCE, T, _num, _order, _settled
+from .control_runs import T, _num, _order, _settled
 from .prose import fill, join
 
-CRITICAL = 0.99  # first-mode zeta called "critically damped"
 BARELY = 0.10  # a delay "barely" affects the first mode: its decay rate within 10 % of the ideal sensor's
 RESOLUTION = 2.0  # growth rates at two resolutions "depend on it": a sign change or more than this factor
-MOVED = 0.05  # the first mode's period "moves" between a held and a free actuator: by more than 5 %
 
 
 # --- the locus ---------------------------------------------------------------------------------------------
-def _locus_actuator(rows: pd.DataFrame, best: dict | None, name: str) -> str:
-    if rows.empty or best is None or _at(rows, 1, best["best_gain"]) is None:
+def _locus_actuator(v: lv.LocusActuator | None, name: str) -> str:
+    if v is None:
         return fill(T, "locus.actuator_not_computed", name=name)
-    g, first = best["best_gain"], _first(rows, best)
-    open_loop = rows[rows["gain"] == 0].sort_values("mode")
-    period1 = float(open_loop["period_h"].iloc[0]) if len(open_loop) else math.nan
-    b1 = rows[(rows["mode"] == 1) & (rows["gain"] > 0)].sort_values("gain")
-    lo, hi = _at(rows, 1, g / 10.0), b1.iloc[-1]
-    over = b1[~np.isfinite(b1["period_h"])]
-    top = b1.loc[b1["damping"].idxmax()]
-    if len(over):
-        shape = fill(T, "locus.overdamped", over_lo=over["gain"].min(), over_hi=over["gain"].max(),
-                     over_rate=over["decay_rate_per_h"].iloc[-1])
-    elif (b1["gain"].iloc[0] < top["gain"] < b1["gain"].iloc[-1] and top["damping"] < CRITICAL
-          and math.isfinite(period1) and abs(hi["period_h"] / period1 - 1.0) > MOVED):
-        shape = fill(T, "locus.tuned", name=name, zeta_max=top["damping"], gain_max=top["gain"], period_0=period1,
-                     period_hi=hi["period_h"], gain_hi=hi["gain"])
-    else:
-        shape = fill(T, "locus.peak", zeta_max=top["damping"], gain_max=top["gain"])
-    one = _at(rows, 1, 1.0)
-    one_text = ("" if one is None or abs(g - 1.0) <= GAIN_TOLERANCE else
-                fill(T, "locus.one", one_zeta=one["damping"], one_rate=one["decay_rate_per_h"],
-                     one_slower=first["decay_rate_per_h"] / one["decay_rate_per_h"]))
-    large = ("locus.anchor_mode" if math.isfinite(hi["period_h"]) and hi["period_h"] > 10 * period1
-             else "locus.large")
-    others = []
-    for mode in sorted(int(m) for m in rows["mode"].unique() if m != 1):
-        row, b = _at(rows, mode, g), rows[(rows["mode"] == mode) & (rows["gain"] > 0)]
-        peak = b.loc[b["damping"].idxmax()]
-        others.append({"mode": mode, "period": open_loop.loc[open_loop["mode"] == mode, "period_h"].max(),
-                       "zeta": row["damping"], "tau": _tau(row["decay_rate_per_h"]), "zeta_max": peak["damping"],
-                       "gain_max": peak["gain"]})
-    less = all(o["zeta"] < first["damping"] for o in others)
-    other_text = (fill(T, "locus.others.less" if less else "locus.others", modes=join(T, "locus.other", others))
-                  if others else "")
-    rate = first["decay_rate_per_h"]
-    return fill(T, "locus.text", name=name, periods=list(open_loop["period_h"]), best=g, zeta=first["damping"],
-                critical=fill(T, "critical" if first["damping"] >= CRITICAL else "underdamped"), rate=rate,
-                tau_h=_tau(rate), tau_min=60.0 * _tau(rate), tau_periods=_tau(rate) / period1, lo_gain=lo["gain"],
-                lo_zeta=lo["damping"], lo_tau=_tau(lo["decay_rate_per_h"]), shape=shape, one=one_text,
-                large=fill(T, large, name=name, hi_gain=hi["gain"], hi_period=hi["period_h"], hi_zeta=hi["damping"],
-                           hi_rate=hi["decay_rate_per_h"], hi_tau=_tau(hi["decay_rate_per_h"])),
-                others=other_text)
+    fields = asdict(v)
+    other_text = (fill(T, "locus.others.less" if v.others_less else "locus.others",
+                       modes=join(T, "locus.other", v.others)) if v.others else "")
+    fields.update(periods=list(v.periods), critical=fill(T, "critical" if v.critical else "underdamped"),
+                  shape=fill(T, f"locus.{v.shape}", **fields), one="" if v.one is None else fill(T, "locus.one", **v.one),
+                  large=fill(T, f"locus.{v.large}", **fields), others=other_text)
+    return fill(T, "locus.text", **fields)
 
 
 def _locus(locus, bests: dict) -> list[str]:
-    names = sorted(set(bests) | (set(locus["actuator"].astype(str)) if locus is not None and not locus.empty
-                                 and LOCUS <= set(locus.columns) else set()), key=lambda a: (_order(a), a))
-    if not names:
+    rec = lv.locus_summary(locus, bests)
+    if rec is None:
         return [fill(T, "locus.not_computed")]
-    modes = sorted({int(m) for a in names for m in _locus_of(locus, a)["mode"].unique() if m != 1})
     table = []
-    for a in names:
-        rows, best = _locus_of(locus, a), bests.get(a)
-        if best is None:
-            table.append([a] + ["—"] * (6 + len(modes)))
+    for row in rec.rows:
+        if len(row) == 1:
+            table.append([row[0]] + ["—"] * (6 + len(rec.modes)))
             continue
-        first = _first(rows, best)
-        b1 = rows[(rows["mode"] == 1) & (rows["gain"] > 0)]
-        top = b1.loc[b1["damping"].idxmax()] if len(b1) else None
-        period = first["period_h"]
-        table.append([a, fmt(best["best_gain"], "{:.4g}"),
-                      "overdamped" if period == math.inf else fmt(period, "{:.4g}"), fmt(first["damping"], "{:.4f}"),
-                      fmt(first["decay_rate_per_h"], "{:.3f}"), fmt(_tau(first["decay_rate_per_h"]), "{:.2f}"),
-                      "—" if top is None else f"{fmt(top['damping'], '{:.3f}')} (g = {fmt(top['gain'], '{:.3g}')})"]
-                     + [fmt(None if (r := _at(rows, m, best["best_gain"])) is None else r["damping"], "{:.3f}")
-                        for m in modes])
+        a, gain, period, zeta, rate, efold, top, zetas = row
+        table.append([a, fmt(gain, "{:.4g}"), "overdamped" if period == math.inf else fmt(period, "{:.4g}"),
+                      fmt(zeta, "{:.4f}"), fmt(rate, "{:.3f}"), fmt(efold, "{:.2f}"),
+                      "—" if top is None else f"{fmt(top[0], '{:.3f}')} (g = {fmt(top[1], '{:.3g}')})"]
+                     + [fmt(z, "{:.3f}") for z in zetas])
     head = (["actuator", "optimal gain g*", "period at g* (h)", "zeta at g*", "decay rate at g* (1/h)",
-             "e-folding time (h)", "largest first-mode zeta"] + [f"mode {m}: zeta at g*" for m in modes])
+             "e-folding time (h)", "largest first-mode zeta"] + [f"mode {m}: zeta at g*" for m in rec.modes])
     parts = [fill(T, "locus.summary") + "\n\n" + md_table(head, table)]
-    parts += [_locus_actuator(_locus_of(locus, a), bests.get(a), a) for a in names]
-    rates = {a: _first(_locus_of(locus, a), bests[a])["decay_rate_per_h"] for a in names if a in bests}
-    rates = {a: r for a, r in rates.items() if r > 0}
-    if len(rates) >= 2:
-        fast, slow = max(rates, key=rates.get), min(rates, key=rates.get)
-        parts.append(fill(T, "locus.compare", fast=fast, slow=slow, ratio=rates[fast] / rates[slow],
-                          fast_tau=_tau(rates[fast]), slow_tau=_tau(rates[slow])))
+    parts += [_locus_actuator(lv.locus_actuator(lv.locus_of(locus, a), bests.get(a), a), a) for a in rec.names]
+    if rec.compare is not None:
+        parts.append(fill(T, "locus.compare", **rec.compare))
     return parts
 
 
