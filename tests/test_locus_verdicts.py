@@ -1,5 +1,6 @@
-"""The control section's reading of the closed-loop locus (sepipe.analysis.locus_verdicts) by value, on a small
-hand-made locus whose answers are worked out by hand beside each assertion; and the rendering of the same
+"""The control section's reading of the closed-loop locus and of the sensor-delay table
+(sepipe.analysis.locus_verdicts, sepipe.analysis.delay_verdicts) by value, on a small hand-made locus and delay
+table whose answers are worked out by hand beside each assertion; and the rendering of the same
 records leaves no template field unfilled."""
 from __future__ import annotations
 
@@ -8,8 +9,9 @@ import math
 import pandas as pd
 import pytest
 
+from sepipe.analysis import delay_verdicts as dv
 from sepipe.analysis import locus_verdicts as lv
-from sepipe.rendering.report.control_locus import _locus
+from sepipe.rendering.report.control_locus import _delay, _locus
 
 NAN, INF = math.nan, math.inf
 BEST = {"anchor": {"best_gain": 0.1, "period_h": NAN, "damping": NAN, "decay_rate_per_h": NAN},
@@ -70,4 +72,52 @@ def test_locus_summary():
 def test_the_rendering_fills_every_field():
     for best in (BEST, {"anchor": BEST["anchor"]}, {}):
         text = "\n\n".join(_locus(_locus_rows(), best))
+        assert "{" not in text and "}" not in text
+
+
+def _delay_rows() -> pd.DataFrame:
+    rows = []
+    for n, growth in ((12, (-1.0, -0.5, 0.001, 0.2)), (24, (-1.0, 0.002, 0.003, 0.25))):
+        for d, decay, g in zip((0.0, 1.0, 3.0, 10.0), (1.0, 0.98, 0.95, 0.5), growth):
+            rows.append(dict(actuator="anchor", delay_s=d, n_modes=n, gain=0.18, damping=0.5, decay_rate_per_h=decay,
+                             max_growth_per_h=g, growth_period_min=5.0))
+    return pd.DataFrame(rows)
+
+
+def _recs() -> pd.DataFrame:
+    """Run records (sepipe.analysis.control_runs.run_records' columns that the delay reading uses): the nominal
+    anchor run and one with a 3 s delay whose model grows at 0.001 1/h."""
+    base = dict(case="control_offset", actuator="anchor", counterweight_scale=1.0, duration_h=96.0, n_modes=12,
+                optimal=True, default_limits=True, amplitude_72h_km=0.04)
+    return pd.DataFrame([dict(base, name="anchor", delay=0.0, nominal=True, time_below_1km_h=10.0,
+                              closed_loop_max_growth_per_s=-1e-4),
+                         dict(base, name="anchor_delay", delay=3.0, nominal=False, time_below_1km_h=NAN,
+                              closed_loop_max_growth_per_s=0.001 / 3600, amplitude_72h_km=0.5)])
+
+
+def test_delay_table():
+    t = dv.delay_table(_delay_rows(), _recs())
+    assert (t.ns, t.names, t.duration_h, t.runs_n) == ((12, 24), ("anchor",), 96.0, (12,))
+    assert t.rows[0] == ("anchor", 0.0, 0.18, ((0.5, 1.0), (0.5, 1.0)), ((-1.0, 5.0, False), (-1.0, 5.0, False)))
+    # N = 12 grows from 3 s, N = 24 from 1 s; faster than one e-folding in 96 h (0.0104 1/h) from 10 s
+    assert [(o["n"], o["delay"], o["fast"]["delay"]) for o in t.onsets] == [(12, 3.0, 10.0), (24, 1.0, 10.0)]
+    # 1 s: the sign differs (0.002 at N = 24), 3 s: a factor 3 > 2; the larger growth (0.003 1/h) is shown
+    assert t.resolution == ({"name": "anchor", "delay": 3.0, "growth_lo": 0.001, "growth_hi": 0.003, "n_lo": 12,
+                             "n_hi": 24},)
+    f = t.first  # at N = 12: the run's 3 s changes the decay rate by -5 %, 10 s by -50 %
+    assert f.short == ({"name": "anchor", "delay": 3.0, "change": pytest.approx(-5.0)},) and not f.affected
+    assert f.within == ({"name": "anchor", "delay": 3.0},) and f.long[0]["change"] == pytest.approx(-50.0)
+    (run,) = t.runs
+    assert (run["run"], run["growth"], run["t0"], run["a72_0"]) == ("anchor_delay", "grows", 10.0, 0.04)
+    assert run["factor"] == pytest.approx(math.exp(0.001 * 96))
+    calm = dv.delay_table(_delay_rows().assign(max_growth_per_h=-1.0), _recs().iloc[:1])
+    assert calm.onsets[0] == {"name": "anchor", "n": 12, "grows": False, "delay": 10.0}
+    assert calm.resolution == () and calm.runs == () and calm.first.short[0]["delay"] == 1.0  # the shortest
+    assert dv.delay_table(_delay_rows().query("n_modes == 12"), _recs()).resolution is None
+    assert dv.delay_table(None, _recs()) is None
+
+
+def test_the_delay_rendering_fills_every_field():
+    for delay, recs in ((_delay_rows(), _recs()), (_delay_rows().assign(max_growth_per_h=-1.0), _recs().iloc[:0])):
+        text = _delay(delay, recs)
         assert "{" not in text and "}" not in text
