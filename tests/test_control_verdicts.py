@@ -1,5 +1,5 @@
 """The control section's run records and verdicts (sepipe.analysis.control_runs, control_verdicts,
-control_limits) by value, on a small hand-made catalog whose answers are worked out by hand beside each
+control_limits, control_transit) by value, on a small hand-made catalog whose answers are worked out by hand beside each
 assertion; and the rendering of the same records leaves no template field unfilled."""
 from __future__ import annotations
 
@@ -10,8 +10,10 @@ import pytest
 
 from sepipe.analysis import control_limits as cl
 from sepipe.analysis import control_runs as cr
+from sepipe.analysis import control_transit as ct
 from sepipe.analysis import control_verdicts as cv
 from sepipe.rendering.report.control import control_markdown
+from sepipe.rendering.report.control_transit import transit_section
 
 NAN = math.nan
 BEST = pd.DataFrame({"actuator": ["anchor", "counterweight"], "best_gain": [0.18, 1.8], "period_h": [5.0, 6.0],
@@ -126,3 +128,33 @@ def test_the_rendering_fills_every_field():
     for cat in (_catalog(), _catalog().iloc[[0, 1]]):
         text = control_markdown(cat, None, BEST)
         assert "{" not in text and "}" not in text
+
+
+def _transit() -> pd.DataFrame:
+    base = dict(case="control_transit", climber_mass_kg=1000.0, climber_speed_km_h=500.0, duration_h=93.5,
+                transit_end_h=69.5, drive_work_GJ=48.45)
+    return pd.DataFrame([
+        dict(base, path="x/counterweight.nc", control_actuator="counterweight", control_gain=1.85,
+             peak_dynamic_km=1.2, residual_amplitude_km=0.3, amplitude_end_km=0.002, peak_stroke_km=3.0),
+        dict(base, path="x/free.nc", control_actuator="none", peak_dynamic_km=2.4, residual_amplitude_km=2.0,
+             amplitude_end_km=1.9),
+        dict(base, path="x/anchor.nc", control_actuator="anchor", control_gain=0.178, peak_dynamic_km=0.8,
+             residual_amplitude_km=0.2, amplitude_end_km=0.001, peak_stroke_km=1.9)])
+
+
+def test_controlled_transit():
+    t = ct.controlled_transit(_transit())
+    assert (t.mass_t, t.speed_km_h, t.arrival_h, t.after_h) == (1.0, 500.0, 69.5, 24.0)
+    assert [r[:2] for r in t.rows] == [("free", "none"), ("anchor", "anchor"), ("counterweight", "counterweight")]
+    assert math.isnan(t.rows[0][2]) and t.rows[1][2:5] == (0.178, 0.8, 0.2)  # the free run has no gain
+    a, c = t.compare
+    # the anchor leaves 0.2 of 2 km (10 %) and peaks at 0.8 of 2.4 km (33 %); the counterweight 15 % and 50 %
+    assert (a["name"], a["ratio_pct"], a["peak_pct"]) == ("anchor", pytest.approx(10.0), pytest.approx(100 / 3))
+    assert (c["name"], c["ratio_pct"], c["peak_pct"], c["end_free"]) == ("counterweight", pytest.approx(15.0),
+                                                                         pytest.approx(50.0), 1.9)
+    assert math.isnan(a["power"])  # no such column
+    assert ct.controlled_transit(_transit().query("control_actuator != 'none'")) is None
+    quiet = _transit().assign(residual_amplitude_km=0.0)
+    assert ct.controlled_transit(quiet).compare == ()  # a free run that does not oscillate: nothing to compare
+    text = "\n\n".join(transit_section(_transit()))
+    assert "{" not in text and "}" not in text
