@@ -28,7 +28,7 @@ def _locus_rows() -> pd.DataFrame:
 
 def test_helpers():
     rows = _locus_rows()
-    assert lv.at(rows, 1, 0.09)["gain"] == 0.1 and lv.at(rows, 1, 0.02)["gain"] == 0.01  # nearest in log gain (0.04 would be nearer 0.1)
+    assert lv.at(rows, 1, 0.09)["gain"] == 0.1 and lv.at(rows, 1, 0.02)["gain"] == 0.01  # nearest in log gain
     assert lv.at(rows, 3, 1.0) is None and lv.at(rows, 1, 0.0) is None
     assert lv.tau(0.5) == 2.0 and math.isnan(lv.tau(0.0))
     # the gain table has no first mode: the locus' nearest point (g = 0.1)

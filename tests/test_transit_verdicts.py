@@ -1,5 +1,5 @@
-"""The transit section's numbers and verdicts (sepipe.analysis.transit_verdicts, sepipe.analysis.transit_drive) by value, on a small hand-made
-catalog whose answers are worked out by hand beside each assertion; and the rendering of the same records
+"""The transit section's numbers and verdicts (sepipe.analysis.transit_verdicts, sepipe.analysis.transit_drive)
+by value, on a small hand-made catalog whose answers are worked out by hand beside each assertion; and the rendering of the same records
 leaves no template field unfilled."""
 from __future__ import annotations
 

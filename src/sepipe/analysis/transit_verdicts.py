@@ -207,7 +207,8 @@ def upper(cat: pd.DataFrame) -> Upper | None:
     ground = {}
     if ref is not None:
         length = (g["climber_end_km"] - g["climber_start_km"]).abs().mean()
-        ground = dict(ratio_lo=res.min() / ref["residual_amplitude_km"], ratio_hi=res.max() / ref["residual_amplitude_km"],
+        ground = dict(ratio_lo=res.min() / ref["residual_amplitude_km"],
+                      ratio_hi=res.max() / ref["residual_amplitude_km"],
                       residual_ground=ref["residual_amplitude_km"],
                       length_ratio=length / abs(ref["climber_end_km"] - ref["climber_start_km"]),
                       force_ground=ref["drive_peak_force_kN"])

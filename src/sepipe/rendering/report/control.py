@@ -2,21 +2,22 @@
 ``report/STUDIES.md``: the entry point :func:`control_markdown`, which assembles the section, and the text on
 the limits and the verdict.
 
-The section formats the run catalog of the cases control_offset and control_counterweight (and control_transit,
-:mod:`.control_transit`; thesis units, the
-columns of :mod:`sepipe.analysis.control_metrics`, plus the runs' own settings :data:`RUN_SETTINGS` where the
-caller read them from the files, :func:`sepipe.rendering.control_figures.with_run_settings`), the closed-loop
-locus of each actuator against its gain, the per-actuator optimal gains and the sensor-delay table of
-:mod:`sepipe.analysis.control_locus`; its wording is ``templates/control.md``. Every number in the text comes
-from these inputs, from the runs' control settings (``settings``; default: the most common value among the
-runs, else the schema's defaults) or from the model's constants (:mod:`sepipe.physics.control.actuator`). The verdict
-is decided here from the numbers, per actuator: each of its runs at the optimal gain, with an ideal sensor and
-the assumed limits, is compared with the free run of the same case and counterweight. A missing case, locus,
-gain table, delay table or free run gives a "not computed" line.
+The section words the records of the analysis on the run catalog of the cases control_offset and
+control_counterweight (and control_transit, :mod:`.control_transit`; thesis units, the columns of
+:mod:`sepipe.analysis.control_metrics`, plus the runs' own settings :data:`RUN_SETTINGS` where the caller read
+them from the files, :func:`sepipe.rendering.control_figures.with_run_settings`), the closed-loop locus of each
+actuator against its gain, the per-actuator optimal gains and the sensor-delay tables: the run records and
+their classification (:mod:`sepipe.analysis.control_runs`), the verdict per actuator, the comparison of the
+two and the claim (:mod:`sepipe.analysis.control_verdicts`: eliminates, reduces or fails, from each run at the
+optimal gain with an ideal sensor and the assumed limits against the free run of the same case and
+counterweight), the limits and the energy balance (:mod:`sepipe.analysis.control_limits`), the locus and the
+delay table (:mod:`sepipe.analysis.locus_verdicts`, :mod:`sepipe.analysis.delay_verdicts`) and the converged
+delay study (:mod:`sepipe.analysis.converged_delay_verdicts`). Its wording is ``templates/control.md``: this
+module and its siblings only choose blocks by the records' keys and flags and format the numbers. A missing
+case, locus, gain table, delay table or free run gives a "not computed" line.
 
-The run records, their classification (optimal gain, assumed limits, free twin) and the per-case run tables
-are in :mod:`.control_runs`, the gain locus and the sensor-delay table in :mod:`.control_locus`; the public
-names of both are importable from here too.
+The per-case run tables are in :mod:`.control_runs`, the gain locus and the sensor-delay table in
+:mod:`.control_locus`; the public names of both are importable from here too.
 """
 from __future__ import annotations
 

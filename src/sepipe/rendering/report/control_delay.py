@@ -42,9 +42,10 @@ def _converged(c: pd.DataFrame) -> tuple[str, list[str]]:
 
 def _resolution(res: pd.DataFrame, c: pd.DataFrame) -> str:
     rec = cdv.resolution(res, c)
-    rows = [[method, basis, str(n), *(cell for site in sites for cell in
-                                      (["—", "—"] if site is None else [fmt(site[0], "{:+.4g}"), fmt(site[1], "{:.3g}")]))]
-            for method, basis, n, *sites in rec.rows]
+    def cells(site) -> list[str]:  # (growth, servo lag) of one actuator
+        return ["—", "—"] if site is None else [fmt(site[0], "{:+.4g}"), fmt(site[1], "{:.3g}")]
+
+    rows = [[method, basis, str(n), *cells(anchor), *cells(cw)] for method, basis, n, anchor, cw in rec.rows]
     table = md_table(["method", "basis", "N or n_elements", "anchor: largest growth (1/h)", "anchor: m_res / C (s)",
                       "counterweight: largest growth (1/h)", "counterweight: m_res / C (s)"], rows)
     compare = "" if rec.compare is None else fill(T, "resolution.compare", **rec.compare)
@@ -109,7 +110,8 @@ def converged_caveat(converged: dict | None) -> str:
         return ""
     rates = [{"name": r["name"], "efold": f"{r['efold']:.0f} min ({r['lo']:.3g} to {r['hi']:.3g} 1/h over "
                                           f"{r['d_lo']:g} to {r['d_hi']:g} s)"} for r in rec.rates]
-    keep = [f"the {site}'s first mode decays at {pct:.0f} % of its ideal-sensor rate at 100 s" for site, pct in rec.keep]
+    keep = [f"the {site}'s first mode decays at {pct:.0f} % of its ideal-sensor rate at 100 s"
+            for site, pct in rec.keep]
     margins = " and ".join(f"{pct:.1f} % ({site})" for pct, site in rec.margins)
     return fill(CONTROL, "verdict.delay.converged", rates=join(CONTROL, "verdict.delay.rate", rates, sep="; "),
                 keep=", ".join(keep) or "—", margins=margins or "—")

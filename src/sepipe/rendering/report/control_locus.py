@@ -85,7 +85,8 @@ def _runs_text(rec: dv.DelayTable) -> str:
                   fill(T, "delay.run.decays", growth_h=r["growth_h"]) if r["growth"] == "decays" else "")
         records.append({**r, "settled_km": SETTLED_KM, "t": _settled(r["t"], r["duration"]),
                         "t0": _settled(r["t0"], r["ref_duration"]), "growth": growth})
-    return fill(T, "delay.runs", n_modes=", ".join(map(str, rec.runs_n)) or "—", records=join(T, "delay.run", records))
+    return fill(T, "delay.runs", n_modes=", ".join(map(str, rec.runs_n)) or "—",
+                records=join(T, "delay.run", records))
 
 
 def _delay(delay, recs: pd.DataFrame) -> str:
