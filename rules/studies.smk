@@ -56,6 +56,7 @@ rule compute_control_delay:
     output:
         **{name: report_study(path, f"control ({CONTROL['preset']} preset)", f"sensor delay, {name}")
            for name, path in CONTROL_DELAY_TABLES.items()},
+    threads: 2  # the converged table's (actuator, delay) units on a process pool
     log:
         "logs/compute_control_delay.log",
     params:

@@ -4,19 +4,24 @@ number against N and n_elements at 10 s, the first mode against the delay (laggi
 1), and the margins against a wrong static compensation or tension gain (sepipe.analysis.delay_study,
 sepipe.analysis.control_margins), each actuator at its ideal-sensor optimal gain."""
 import logging
+from concurrent.futures import ProcessPoolExecutor
 
 from sepipe.analysis import control_margins, delay_study
 from sepipe.pipeline.files import atomic_output
 
 sm = snakemake  # noqa: F821  (injected by Snakemake)
-logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True)
+logging.basicConfig(filename=sm.log[0], level=logging.INFO, force=True,
+                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
 overrides = list(sm.params.overrides)
 settings = dict(sm.params.settings)
 gains = delay_study.optimal_gains(overrides)
 resolutions = {("assumed_modes", "legendre_log"): (12, 24, 48),
                ("assumed_modes", "sine"): tuple(settings["n_modes"]), ("fem", ""): tuple(settings["fem_elements"])}
-tables = {"converged": delay_study.delay_table(overrides, delays=tuple(settings["delays_s"]), gains=gains,
-                                               mesh_max=int(settings["mesh_max"])),
+# the (actuator, delay) units of the converged table on the rule's threads (each unit is independent)
+with ProcessPoolExecutor(max_workers=max(1, int(sm.threads))) as pool:
+    converged = delay_study.delay_table(overrides, delays=tuple(settings["delays_s"]), gains=gains,
+                                        mesh_max=int(settings["mesh_max"]), map=pool.map)
+tables = {"converged": converged,
           "resolution": delay_study.resolution_table(overrides, gains=gains, resolutions=resolutions),
           "first": delay_study.first_mode_table(overrides, gains=gains),
           "margins": control_margins.margin_table(overrides, gains)}

@@ -74,30 +74,32 @@ def extrapolate(values) -> tuple[float, float]:
     return float(v[-1] + d2 / (ratio - 1.0)), float(np.log2(ratio))
 
 
-def delay_table(overrides, delays=DELAYS_S, sites=actuator.SITES, gains=None, mesh_max: int = MESH_MAX) -> pd.DataFrame:
+def delay_rows(overrides, site: str, d: float, gain: float, mesh_max: int = MESH_MAX) -> list[dict]:
+    """The rows of :func:`delay_table` for one actuator and one delay (a unit of work a process pool can take)."""
+    ns = meshes(site, d, mesh_max)
+    got = [growth_of(_built(overrides, ["model.method=fem", f"model.n_elements={n}"]), site, gain, d,
+                     servo_ideal=True) for n in ns]
+    limit, order = extrapolate([g["max_growth_per_h"] for g in got])
+    logging.getLogger(__name__).info("%s %g s: meshes %s growth %s limit %.5f", site, d, ns,
+                                     [round(g["max_growth_per_h"], 5) for g in got], limit)
+    p = _built(overrides, ["model.method=fem", f"model.n_elements={MESH_MIN}"])[1].params
+    pr = reflection.predict(p, site, gain, d)
+    converged = int(math.isfinite(order) and abs(got[-1]["max_growth_per_h"] - limit) <= TOLERANCE * abs(limit))
+    return [{"actuator": site, "delay_s": d, "gain": gain, "n_elements": n, "servo": "ideal", **g,
+             "predicted_per_h": pr.growth_rate * HOUR, "predicted_period_min": 2 * np.pi / pr.omega / 60.0,
+             "limit_per_h": limit, "order": order, "converged": converged} for n, g in zip(ns, got)]
+
+
+def delay_table(overrides, delays=DELAYS_S, sites=actuator.SITES, gains=None, mesh_max: int = MESH_MAX,
+                map=map) -> pd.DataFrame:
     """Rows (actuator, delay_s, gain, n_elements, servo, max_growth_per_h, growth_period_min, servo_lag_s,
     predicted_per_h, predicted_period_min, limit_per_h, order, converged): the FEM meshes of :func:`meshes`
-    with the ideal servo (AC22), their Richardson limit and the continuum prediction (AC21)."""
+    with the ideal servo (AC22), their Richardson limit and the continuum prediction (AC21). ``map``: how the
+    (actuator, delay) units are run (a process pool's map spreads them over cores; the rows come back in order)."""
     gains = optimal_gains(overrides, sites) if gains is None else gains
-    rows = []
-    for site in sites:
-        for d in delays:
-            ns = meshes(site, d, mesh_max)
-            got = [growth_of(_built(overrides, ["model.method=fem", f"model.n_elements={n}"]), site, gains[site],
-                             d, servo_ideal=True) for n in ns]
-            limit, order = extrapolate([g["max_growth_per_h"] for g in got])
-            logging.getLogger(__name__).info("%s %g s: meshes %s growth %s limit %.5f", site, d, ns,
-                                             [round(g["max_growth_per_h"], 5) for g in got], limit)
-            p = _built(overrides, ["model.method=fem", f"model.n_elements={MESH_MIN}"])[1].params
-            pr = reflection.predict(p, site, gains[site], d)
-            for n, g in zip(ns, got):
-                rows.append({"actuator": site, "delay_s": d, "gain": gains[site], "n_elements": n, "servo": "ideal",
-                             **g, "predicted_per_h": pr.growth_rate * HOUR,
-                             "predicted_period_min": 2 * np.pi / pr.omega / 60.0, "limit_per_h": limit,
-                             "order": order,
-                             "converged": int(math.isfinite(order) and
-                                              abs(got[-1]["max_growth_per_h"] - limit) <= TOLERANCE * abs(limit))})
-    return pd.DataFrame(rows)
+    units = [(site, d) for site in sites for d in delays]
+    parts = map(delay_rows, *zip(*[(list(overrides), s, d, gains[s], mesh_max) for s, d in units]))
+    return pd.DataFrame([row for part in parts for row in part])
 
 
 RESOLUTION_DELAY_S = 10.0
