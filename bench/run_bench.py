@@ -106,6 +106,17 @@ def bench_planar() -> dict:
             "libration_error_vs_n12_deg": float(np.abs(lib - lib_ref).max())}
 
 
+def bench_environment() -> dict:
+    """Issue 22's target: a 30-day planar run with out-of-plane motion under the Moon, the Sun and sunlight
+    pressure at the tides study's resolution (case tides_month, legendre_log N = 8), the whole sepipe.simulate
+    on the compiled path (tidal-line fit included), target <= 20 s; the station's out-of-plane excursion."""
+    cfg = sepipe.compose(["constants=earth", "case=tides_month", "environment.solar_pressure=true"])
+    wall, ds = timed(lambda: sepipe.simulate(cfg), repeat=2)
+    return {"duration_days": float(ds["time"].values[-1]) / 24.0, "n_modes": int(cfg.model.n_modes),
+            "wall_s": wall, "integrator": ds.attrs["integrator"], "rhs_evaluations": int(ds.attrs["rhs_evaluations"]),
+            "station_out_of_plane_max_km": float(np.abs(ds["station_out_of_plane"].values).max())}
+
+
 def bench_pipeline() -> dict:
     """Full `snakemake -j2` from clean in a temporary copy of the workflow."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -151,6 +162,7 @@ def main(argv=None) -> dict:
         "simulation_24h": [bench_simulation(n) for n in (5, 10, 20, 40)],
         "transit_ground_to_geo": bench_transit(),
         "planar_10_days": bench_planar(),
+        "environment_30_days": bench_environment(),
         "modes": [bench_modes(o) for o in (["model.n_modes=5"], ["model.n_modes=40"],
                                            ["model.method=fem", "model.n_elements=500"],
                                            ["model.method=fem", "model.n_elements=3000"])],
