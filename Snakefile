@@ -3,6 +3,12 @@
 # (docs/architecture.md draws the data flow). Settings: workflow/pipeline.yaml, validated at start against
 # workflow/schemas/pipeline.schema.yaml (rules/common.smk).
 configfile: "workflow/pipeline.yaml"
+# one BLAS thread per job (jobs inherit it), unless the caller set it: Snakemake runs -j jobs side by side, and
+# OpenBLAS' threads on top of them oversubscribe the cores (Makefile, docs/performance.md)
+import os as _os
+
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):
+    _os.environ.setdefault(_var, "1")
 
 
 include: "rules/common.smk"

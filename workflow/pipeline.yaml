@@ -51,7 +51,10 @@ analysis:
     # (the finest 20000 s / tau elements per segment, at most mesh_max) beside the continuum prediction; the
     # growth against the resolution at 10 s (FEM fem_elements; assumed modes, sine basis, n_modes, and
     # legendre_log N = 12, 24, 48)
-    delays_s: [0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0]
+    # (0.1 s is left out: its band needs about 200000 elements per segment, ten times mesh_max, and at the cap the
+    # shift-invert search took 4 min per actuator for an unconverged number; the discrete rate depends on the mesh
+    # through n_elements x tau, so 1 s at 20000 elements stands for 0.1 s at 200000)
+    delays_s: [0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0]
     mesh_max: 20000
     fem_elements: [500, 1000, 2000, 4000]
     n_modes: [24, 48, 96, 150]

@@ -82,7 +82,7 @@ properties:
             type: array
             items: {type: number, exclusiveMinimum: 0}
             minItems: 1
-            default: [0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0]
+            default: [0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0]
           mesh_max:
             description: the finest FEM mesh (elements per segment) of the delay table
             type: integer

@@ -4,7 +4,12 @@ number against N and n_elements at 10 s, the first mode against the delay (laggi
 1), and the margins against a wrong static compensation or tension gain (sepipe.analysis.delay_study,
 sepipe.analysis.control_margins), each actuator at its ideal-sensor optimal gain."""
 import logging
+import os
 from concurrent.futures import ProcessPoolExecutor
+
+# one BLAS thread per process: the pool's two workers fill the rule's two threads (more oversubscribes the cores)
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[_var] = "1"
 
 from sepipe.analysis import control_margins, delay_study
 from sepipe.pipeline.files import atomic_output

@@ -31,7 +31,7 @@ def _converged(c: pd.DataFrame) -> tuple[str, list[str]]:
                       "converged", "continuum (1/h)", "limit vs continuum (%)", "its period (min)",
                       "continuum's period (min)"], rows)
     unconv = rec.unconverged
-    unconv_text = (fill(T, "summary.unconverged", delays=", ".join(sorted({fmt(u["delay"], "{:g}") for u in unconv})),
+    unconv_text = (fill(T, "summary.unconverged", delays=", ".join(fmt(d, "{:g}") for d in sorted({u["delay"] for u in unconv})),
                         mesh_max=rec.mesh_max, records=join(T, "summary.unconverged.record", unconv, sep=", "),
                         need=fmt(rec.need, "{:.0f}")) if unconv else "")
     long_text = fill(T, "summary.long", records=join(T, "summary.long.record", rec.long, sep=", ")) if rec.long else ""
