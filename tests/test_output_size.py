@@ -38,11 +38,19 @@ def test_a_run_past_the_limit_is_refused_and_the_key_raises_it():
         compose(["sim.output_step_min=0.001"])  # 1.44 million samples: the 1.1 GB file
     text = str(err.value)
     assert text.startswith("sim.output_step_min: ") and "1,152 MB" in text and "sim.max_output_mb = 1000" in text
-    step = float(text.split("at least ")[1].split()[0])
-    assert 0.00115 <= step < 0.0012  # 1000 MB / 800 bytes a sample over 24 h
+    step = float(text.split("use a step of ")[1].split()[0])
+    assert step == 0.0012  # 1000 MB / 800 bytes a sample over 24 h: 0.00115 min, which does not divide 1440
+    assert compose([f"sim.output_step_min={step}"]).sim.output_step_min == step  # the advice is accepted
     assert compose(["sim.output_step_min=0.001", "sim.max_output_mb=2000"]).sim.max_output_mb == 2000
     with pytest.raises(ValueError, match=r"^sim\.max_output_mb: "):
         compose(["sim.max_output_mb=0"])
+
+
+@pytest.mark.parametrize("total, least", [(1440.0, 0.001152), (1440.0, 7.3), (90.0, 0.0137), (1.0, 0.3),
+                                          (1440.0, 1440.0), (0.822, 0.2)])
+def test_the_suggested_step_divides_the_run_and_is_at_least_the_least(total, least):
+    step = size.suggested_step(total, least)
+    assert float(step) >= least * (1 - 1e-12) and size.divides(float(step), total), step
 
 
 def test_sepipe_run_refuses_a_tiny_step_at_once_with_one_line_and_no_file(tmp_path):

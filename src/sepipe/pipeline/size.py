@@ -56,7 +56,26 @@ def check(cfg: DictConfig) -> None:
     if mb <= s.max_output_mb:
         return
     fits = math.floor(s.max_output_mb * 1e6 / (per_sample(cfg) * BYTES))  # samples within the limit
-    step = s.duration_h * 60.0 / max(fits - 1, 1)
+    step = suggested_step(s.duration_h * 60.0, s.duration_h * 60.0 / max(fits - 1, 1))
     raise ValueError(f"sim.output_step_min: {s.output_step_min:g} min over {s.duration_h:g} h gives "
                      f"{samples(cfg):,} samples, about {mb:,.0f} MB of output, over the limit sim.max_output_mb = "
-                     f"{s.max_output_mb:g}; use a step of at least {step:.3g} min or raise sim.max_output_mb")
+                     f"{s.max_output_mb:g}; use a step of {step} min or more, dividing {s.duration_h * 60:g} "
+                     "min, or raise sim.max_output_mb")
+
+
+def divides(step: float, total_min: float) -> bool:
+    """Whether ``step`` divides ``total_min`` (validation's test of ``sim.output_step_min``)."""
+    steps = total_min / step
+    return abs(steps - round(steps)) <= 1e-9 * max(steps, 1.0)
+
+
+def suggested_step(total_min: float, least: float) -> str:
+    """The smallest step of three significant digits, at least ``least``, that divides ``total_min`` (as
+    validation requires: the least step itself seldom does), printed as a user would type it."""
+    unit = 10.0 ** (math.floor(math.log10(least)) - 2)
+    m = math.ceil(least / unit - 1e-9)
+    for k in range(m, m + 10000):
+        text = f"{float(f'{k * unit:.3g}'):g}"  # 1440, not 1.44e+03
+        if divides(float(text), total_min):
+            return text
+    return repr(total_min / max(math.floor(total_min / least), 1))
