@@ -50,6 +50,15 @@ def test_the_key_that_makes_the_equilibrium_unstable_is_named_with_its_limit():
     assert diagnosis.statics_fail(compose([f"climber.mass_kg={1.1 * limit}"])) is not None
 
 
+@pytest.mark.parametrize("mass, found", [("1e9", "no stable static equilibrium"), ("1e6", "planar modes")])
+def test_an_unstable_planar_equilibrium_names_the_changed_key_not_the_dynamics(mass, found):
+    # 1e9 kg breaks the longitudinal statics too (its limit is named); 1e6 kg only the in-plane equilibrium
+    with pytest.raises(ValueError) as err:
+        sepipe.modes(compose(["model.dynamics=planar", f"climber.mass_kg={mass}"]))
+    text = str(err.value)
+    assert text.startswith("climber.mass_kg: ") and found in text and "\n" not in text
+
+
 def test_newton_failure_names_the_constant_and_its_range():
     with pytest.raises(ValueError, match=r"^constants\.char_height_km: .*at least about"):
         sepipe.modes(compose(["constants.char_height_km=1"]))

@@ -82,10 +82,16 @@ def planar_modes_dataset(model, modes: planar_modes.PlanarModes) -> xr.Dataset:
 
 
 def compute_modes(cfg: DictConfig, model, q_eq) -> planar_modes.PlanarModes:
-    """The ``model.n_linear_modes`` longest in-plane and out-of-plane modes; instability is bad input."""
+    """The ``model.n_linear_modes`` longest in-plane and out-of-plane modes; instability is bad input, naming the
+    key changed from the case that makes it so where there is one (:func:`sepipe.pipeline.diagnosis.explain`)."""
     try:
         return planar_modes.planar_modes(model, q_eq, cfg.model.n_linear_modes)
     except RuntimeError as exc:
+        from .diagnosis import explain
+
+        named = explain(cfg, exc)  # climber.mass_kg=1e9, not model.dynamics
+        if named is not None:
+            raise named from exc
         raise ValueError(f"model.dynamics: the planar equilibrium of this case is unstable ({exc}); check "
                          "station.mass_t, counterweight.scale and climber.mass_kg") from exc
 
