@@ -77,6 +77,7 @@ def test_a_failure_of_the_case_as_shipped_is_not_blamed_on_the_input():
     (["climber.motion=transit", "climber.mass_kg=1000", "climber.allow_unfinished=true", "climber.position_km=5000"],
      "climber.position_km"),
     (["control.gain=2"], "control.gain"),
+    (["control.sensor_stages=1"], "control.sensor_stages"),
     (["sim.initial_shape=first_mode"], "sim.initial_shape"),
 ])
 def test_a_key_the_model_does_not_read_is_refused_when_asked_for_and_recorded_otherwise(overrides, key):

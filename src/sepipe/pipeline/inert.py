@@ -23,7 +23,7 @@ TRANSIT_ONLY = ("climber.start_km", "climber.end_km", "climber.speed_km_h", "cli
                 "climber.dwell_h", "climber.count", "climber.spacing_h", "climber.allow_unfinished")
 STATIC_CLIMBER_ONLY = ("climber.position_km",)
 ACTUATOR_ONLY = ("control.law", "control.gain", "control.max_stroke_km", "control.max_rate_m_s",
-                 "control.delay_s", "control.centering_h")
+                 "control.delay_s", "control.sensor_stages", "control.centering_h")
 OFFSET_ONLY = ("sim.initial_shape",)
 
 
