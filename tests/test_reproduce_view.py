@@ -117,7 +117,8 @@ def test_nothing_to_do_says_so(tmp_path):
 def test_missing_outputs_become_targets_before_the_options(tmp_path):
     # issue 25, item 2: an intermediate deleted by hand, or removed by an interrupted job, whose readers are up
     # to date is never rebuilt by Snakemake alone; reproduce.py names it as a target (with `all`)
-    summary = ("output_file\tdate\trule\tlog-file(s)\tstatus\tplan\n"
+    summary = ("Config file workflow/pipeline.yaml is extended by additional config specified via the command "
+               "line.\nBuilding DAG of jobs...\noutput_file\tdate\trule\tlog-file(s)\tstatus\tplan\n"
                "data/catalog.csv\tSat Dec 19 02:05:01 2026\tcollect_catalog\tlogs/c.log\tok\tno update\n"
                "data/runs/thesis/baseline/runs.csv\t-\tsimulate_case\tlogs/s.log\tmissing\tupdate pending\n")
     (tmp_path / "summary.txt").write_text(summary)
@@ -135,3 +136,21 @@ def test_missing_outputs_become_targets_before_the_options(tmp_path):
     res = subprocess.run([sys.executable, str(SCRIPT), sys.executable, str(fake), "-j2"], cwd=tmp_path,
                          capture_output=True, text=True, timeout=60)
     assert res.returncode == 0 and (tmp_path / "argv.txt").read_text() == "all data/runs/thesis/baseline/runs.csv -j2"
+
+
+def test_a_fresh_clone_is_not_taken_for_a_partial_deletion(tmp_path):
+    # every output missing: Snakemake builds all of them as it is; the table's header is not an output
+    summary = ("Building DAG of jobs...\noutput_file\tdate\trule\tlog-file(s)\tstatus\tplan\n"
+               "data/catalog.csv\t-\tcollect_catalog\t-\tmissing\tupdate pending\n"
+               "data/runs/thesis/baseline/runs.csv\t-\tsimulate_case\t-\tmissing\tupdate pending\n")
+    (tmp_path / "summary.txt").write_text(summary)
+    fake = tmp_path / "snakemake"
+    fake.write_text(f"#!{sys.executable}\nimport sys\n"
+                    f"if '--summary' in sys.argv: sys.stdout.write(open({str(tmp_path / 'summary.txt')!r}).read())\n"
+                    f"else: open({str(tmp_path / 'argv.txt')!r}, 'w').write(' '.join(sys.argv[1:]))\n")
+    fake.chmod(0o755)
+    res = subprocess.run([sys.executable, str(SCRIPT), str(fake), "-j2"], cwd=tmp_path, capture_output=True,
+                         text=True, timeout=60)
+    assert res.returncode == 0, res.stderr
+    assert "outputs missing" not in res.stdout and (tmp_path / "argv.txt").read_text() == "-j2"
+    assert "snakemake --summary lists 2 outputs" in (tmp_path / "logs" / "reproduce.log").read_text()

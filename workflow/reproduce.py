@@ -136,7 +136,9 @@ def missing_outputs(argv: list[str], log) -> tuple[list[str], int]:
     res = subprocess.run([*argv, "--summary"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if res.returncode != 0:  # the real run will say why
         return [], 0
-    rows = [line.split("\t") for line in res.stdout.splitlines()[1:] if line.count("\t") >= 4]
+    lines = res.stdout.splitlines()  # Snakemake's own lines ("Building DAG of jobs...") come before the table
+    head = next((k for k, line in enumerate(lines) if line.startswith("output_file\t")), len(lines))
+    rows = [line.split("\t") for line in lines[head + 1:] if line.count("\t") >= 4]
     log.write(f"reproduce: snakemake --summary lists {len(rows)} outputs\n")
     return [r[0] for r in rows if r[4].strip() == "missing"], len(rows)
 
