@@ -59,6 +59,18 @@ def test_an_unstable_planar_equilibrium_names_the_changed_key_not_the_dynamics(m
     assert text.startswith("climber.mass_kg: ") and found in text and "\n" not in text
 
 
+def test_a_mass_matrix_lost_to_round_off_names_the_integer_key_and_its_limit():
+    # legendre shape functions at N = 200: scipy's LinAlgError (B not positive definite) named no key; the
+    # limit is bisected over the integers (a float N is refused by the schema)
+    with pytest.raises(ValueError) as err:
+        sepipe.modes(compose(["model.basis=legendre", "model.n_modes=200"]))
+    text = str(err.value)
+    assert text.startswith("model.n_modes: ") and "not positive definite" in text and "\n" not in text
+    limit = int(text.split("at most ")[1].split()[0])
+    assert diagnosis.statics_fail(compose(["model.basis=legendre", f"model.n_modes={limit}"])) is None
+    assert diagnosis.statics_fail(compose(["model.basis=legendre", f"model.n_modes={limit + 1}"])) is not None
+
+
 def test_newton_failure_names_the_constant_and_its_range():
     with pytest.raises(ValueError, match=r"^constants\.char_height_km: .*at least about"):
         sepipe.modes(compose(["constants.char_height_km=1"]))

@@ -87,7 +87,16 @@ def statics_fail(cfg: DictConfig) -> str | None:
 
 
 def _limit(cfg: DictConfig, key: str, bad: float, good: float) -> float | None:
-    """The value between ``good`` (the case's, sound) and ``bad`` where the statics stop being sound."""
+    """The value between ``good`` (the case's, sound) and ``bad`` where the statics stop being sound (an integer
+    key, ``model.n_modes``, is bisected over the integers: the schema refuses a float there)."""
+    if isinstance(bad, int) and isinstance(good, int):
+        while abs(bad - good) > 1:
+            mid = (bad + good) // 2
+            if statics_fail(_with(cfg, key, mid)) is None:
+                good = mid
+            else:
+                bad = mid
+        return float(good)
     if good == 0.0 and bad != 0.0:  # from 0: first the decade below ``bad`` that is sound
         lo = bad
         for _ in range(12):
@@ -133,10 +142,13 @@ def explain(cfg: DictConfig, exc: BaseException) -> ValueError | None:
             slow = time.monotonic() - start > SLOW_CHECK_S
             text = f"{key}: no stable static equilibrium with {key} = {_fmt(value)} ({own})"
             numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (value, was))
-            limit = None if slow or not numeric else _limit(cfg, key, float(value), float(was))
+            integer = all(isinstance(v, int) for v in (value, was))
+            limit = None if slow or not numeric else _limit(cfg, key, *((value, was) if integer else
+                                                                         (float(value), float(was))))
             if limit is not None:
                 side = "at most" if value > was else "at least"
-                text += f"; {side} about {limit:.2g} with the other keys as given"
+                text += (f"; {side} {limit:.0f}" if integer else f"; {side} about {limit:.2g}") + \
+                    " with the other keys as given"
             return ValueError(f"{text} (the case has {_fmt(was)})")
     listed = ", ".join(f"{k} = {_fmt(v)}" for k, v, _ in diffs)
     what = own or why

@@ -1,6 +1,7 @@
 """Linear modes of a composed case, with an unstable equilibrium reported as bad input naming its keys."""
 from __future__ import annotations
 
+import numpy as np
 from omegaconf import DictConfig
 
 from ..physics.longitudinal.modal import Modes, linear_modes
@@ -11,6 +12,11 @@ def checked_modes(cfg: DictConfig, model, q_eq, n_modes: int | None) -> Modes:
     names the keys that make it so (a ribbon barely longer than the GEO altitude, a very heavy station)."""
     try:
         return linear_modes(model, q_eq, n_modes)
+    except np.linalg.LinAlgError as exc:  # a mass matrix not positive definite: model.n_modes=200 with legendre
+        from .diagnosis import explain
+
+        named = explain(cfg, exc)
+        raise (named or exc) from exc
     except RuntimeError as exc:
         if "unstable" not in str(exc):
             raise
