@@ -50,6 +50,27 @@ def test_the_key_that_makes_the_equilibrium_unstable_is_named_with_its_limit():
     assert diagnosis.statics_fail(compose([f"climber.mass_kg={1.1 * limit}"])) is not None
 
 
+@pytest.mark.parametrize("mass, found", [("1e9", "no stable static equilibrium"), ("1e6", "planar modes")])
+def test_an_unstable_planar_equilibrium_names_the_changed_key_not_the_dynamics(mass, found):
+    # 1e9 kg breaks the longitudinal statics too (its limit is named); 1e6 kg only the in-plane equilibrium
+    with pytest.raises(ValueError) as err:
+        sepipe.modes(compose(["model.dynamics=planar", f"climber.mass_kg={mass}"]))
+    text = str(err.value)
+    assert text.startswith("climber.mass_kg: ") and found in text and "\n" not in text
+
+
+def test_a_mass_matrix_lost_to_round_off_names_the_integer_key_and_its_limit():
+    # legendre shape functions at N = 200: scipy's LinAlgError (B not positive definite) named no key; the
+    # limit is bisected over the integers (a float N is refused by the schema)
+    with pytest.raises(ValueError) as err:
+        sepipe.modes(compose(["model.basis=legendre", "model.n_modes=200"]))
+    text = str(err.value)
+    assert text.startswith("model.n_modes: ") and "not positive definite" in text and "\n" not in text
+    limit = int(text.split("at most ")[1].split()[0])
+    assert diagnosis.statics_fail(compose(["model.basis=legendre", f"model.n_modes={limit}"])) is None
+    assert diagnosis.statics_fail(compose(["model.basis=legendre", f"model.n_modes={limit + 1}"])) is not None
+
+
 def test_newton_failure_names_the_constant_and_its_range():
     with pytest.raises(ValueError, match=r"^constants\.char_height_km: .*at least about"):
         sepipe.modes(compose(["constants.char_height_km=1"]))
@@ -68,6 +89,7 @@ def test_a_failure_of_the_case_as_shipped_is_not_blamed_on_the_input():
     (["climber.motion=transit", "climber.mass_kg=1000", "climber.allow_unfinished=true", "climber.position_km=5000"],
      "climber.position_km"),
     (["control.gain=2"], "control.gain"),
+    (["control.sensor_stages=1"], "control.sensor_stages"),
     (["sim.initial_shape=first_mode"], "sim.initial_shape"),
 ])
 def test_a_key_the_model_does_not_read_is_refused_when_asked_for_and_recorded_otherwise(overrides, key):
