@@ -5,9 +5,8 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.sepipe-installed
 JOBS   ?= 2
-# one BLAS thread per process: the reproduction runs two jobs and the fast tests two workers on the 2 cores, and
-# OpenBLAS' own threads on top of them oversubscribe the cores (the converged delay study took 11 min with them,
-# 20 s without, docs/performance.md)
+# one BLAS thread per process unless the caller sets it: the fast tests run two workers on the 2 cores, and
+# OpenBLAS' own threads on top of them oversubscribe the cores (Snakemake sets them per job to the job's threads)
 export OPENBLAS_NUM_THREADS ?= 1
 export OMP_NUM_THREADS ?= 1
 

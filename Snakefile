@@ -3,8 +3,8 @@
 # (docs/architecture.md draws the data flow). Settings: workflow/pipeline.yaml, validated at start against
 # workflow/schemas/pipeline.schema.yaml (rules/common.smk).
 configfile: "workflow/pipeline.yaml"
-# one BLAS thread per job (jobs inherit it), unless the caller set it: Snakemake runs -j jobs side by side, and
-# OpenBLAS' threads on top of them oversubscribe the cores (Makefile, docs/performance.md)
+# one BLAS thread for Snakemake's own process and what it starts outside a job's thread setting, unless the
+# caller set it (Snakemake sets OMP/OPENBLAS_NUM_THREADS of each job to the job's threads)
 import os as _os
 
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS"):

@@ -20,6 +20,8 @@ import yaml
 REPO = Path(__file__).resolve().parents[1]
 CFG = yaml.safe_load((REPO / "workflow" / "pipeline.yaml").read_text())
 PRESETS = CFG["presets"]
+# presets only a study runs under (the tides study's earth preset): their runs' metrics are report items too
+STUDY_PRESETS = {st["preset"] for st in CFG["studies"].values()} - set(PRESETS)
 FIGURES = [f"4_{k:02d}" for k in range(1, 15)]
 TABLES = ["table_4_1", "table_4_2", "table_4_3", "table_4_4", "design", "convergence"]
 # the case whose run each thesis figure draws (sepipe.rendering.figure_catalog); Fig. 4.13 is drawn from no run:
@@ -65,7 +67,7 @@ def report(tmp_path_factory):
 
 def test_categories_are_the_presets_and_the_report_studies_design(report):
     categories, _, _ = report
-    assert set(categories) == {*PRESETS, "design", "reproduction report", "studies"}
+    assert set(categories) == {*PRESETS, *STUDY_PRESETS, "design", "reproduction report", "studies"}
     for preset in PRESETS:
         assert {"station_mass", "counterweight_mass", "climber_mass", "station_offset", "baseline", "convergence",
                 "design"} <= set(categories[preset]), (preset, sorted(categories[preset]))

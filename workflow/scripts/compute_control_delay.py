@@ -7,7 +7,8 @@ import logging
 import os
 from concurrent.futures import ProcessPoolExecutor
 
-# one BLAS thread per process: the pool's two workers fill the rule's two threads (more oversubscribes the cores)
+# one BLAS thread per process: the pool's two workers fill the rule's two threads; Snakemake sets the BLAS threads
+# to the rule's (2), and two workers with two BLAS threads each ran the study more than 3 times slower
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ[_var] = "1"
 
