@@ -105,14 +105,22 @@ def detuning_table(overrides, keys: dict, n_modes: int = 8, point="station", dir
     halving: 1 for the value, found by root search, that halves the case's response)."""
     base = compose([*overrides, f"model.n_modes={n_modes}"])
     forcing = Forcing(base)
-    rows = []
-    for key, values in keys.items():
-        for v in values:
-            periods, amp = forcing.response(compose([*overrides, f"model.n_modes={n_modes}", f"{key}={v!r}"]))
-            rows.append({"key": key, "value": float(v), "baseline": float(OmegaConf.select(base, key)),
-                         "out_of_plane_h": periods["out_of_plane_h"],
-                         "amplitude_km": amp[(point, direction, line)], "halving": 0})
-    out = pd.DataFrame(rows)
+    seen: dict = {}
+
+    def at(key, x) -> tuple[dict, float]:
+        """The periods and the response with ``key`` = x (each value computed once: the grid, the root search
+        and the halving row share them)."""
+        if (key, x) not in seen:
+            periods, amp = forcing.response(compose([*overrides, f"model.n_modes={n_modes}", f"{key}={x!r}"]))
+            seen[(key, x)] = periods, amp[(point, direction, line)]
+        return seen[(key, x)]
+
+    def row(key, x, halving: int) -> dict:
+        periods, amp = at(key, x)
+        return {"key": key, "value": float(x), "baseline": float(OmegaConf.select(base, key)),
+                "out_of_plane_h": periods["out_of_plane_h"], "amplitude_km": amp, "halving": halving}
+
+    out = pd.DataFrame([row(key, v, 0) for key, values in keys.items() for v in values])
     _, amp0 = forcing.response(base)
     target = 0.5 * amp0[(point, direction, line)]
     extra = []
@@ -120,12 +128,6 @@ def detuning_table(overrides, keys: dict, n_modes: int = 8, point="station", dir
         v, a = grp["value"].to_numpy(), grp["amplitude_km"].to_numpy()
         for i in range(len(v) - 1):
             if (a[i] - target) * (a[i + 1] - target) < 0:
-                def f(x, key=key):
-                    return forcing.response(compose([*overrides, f"model.n_modes={n_modes}", f"{key}={x!r}"]))[1][
-                        (point, direction, line)] - target
-                x = brentq(f, v[i], v[i + 1], xtol=1e-4 * abs(v[i + 1] - v[i]))
-                periods, amp = forcing.response(compose([*overrides, f"model.n_modes={n_modes}", f"{key}={x!r}"]))
-                extra.append({"key": key, "value": x, "baseline": float(OmegaConf.select(base, key)),
-                              "out_of_plane_h": periods["out_of_plane_h"],
-                              "amplitude_km": amp[(point, direction, line)], "halving": 1})
+                x = brentq(lambda x, key=key: at(key, x)[1] - target, v[i], v[i + 1], xtol=1e-4 * abs(v[i + 1] - v[i]))
+                extra.append(row(key, x, 1))
     return pd.concat([out, pd.DataFrame(extra)], ignore_index=True).sort_values(["key", "value"], kind="stable")
